@@ -54,6 +54,38 @@ import numpy as np
 
 from .records import Modulation, Trajectory
 
+
+def _show_figures_in_kernels() -> bool:
+    """Use the inline backend in a Jupyter kernel, whatever ``MPLBACKEND`` says.
+
+    ipykernel selects its inline backend only when ``MPLBACKEND`` is unset. With
+    ``MPLBACKEND=Agg`` exported (as CI and many build scripts do) every figure of an
+    executed notebook is drawn and then silently dropped: the built book has no
+    figures. A kernel always wants its figures shown, so in a kernel whose backend is
+    a non-interactive one this switches to ``%matplotlib inline``. Outside a kernel
+    (scripts, pytest) nothing changes. Returns True when it switched.
+    """
+    import sys
+
+    if "ipykernel" not in sys.modules:
+        return False
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - ipykernel always brings IPython
+        return False
+    shell = get_ipython()
+    if shell is None or not hasattr(shell, "kernel"):
+        return False
+    current = getattr(mpl.rcParams, "_get_backend_or_none", mpl.get_backend)
+    backend = str(current() or "").lower()
+    if backend not in ("agg", "pdf", "svg", "ps", "cairo", "template"):
+        return False
+    shell.run_line_magic("matplotlib", "inline")
+    return True
+
+
+_show_figures_in_kernels()
+
 __all__ = [
     "PALETTE",
     "COLORS",
