@@ -14,8 +14,8 @@ to SI units.
 from .models import get_model, model_names
 from .params import Params
 from .records import Modulation, Trajectory
-from .simulate import IntegrationError, available_backends, simulate, simulate_many
-from .spectrum import Peaks, Spectrum, modulation, peaks, spectrum
+from .simulation import IntegrationError, available_backends, simulate, simulate_many
+from .spectral import ModulationWarning, Peaks, Spectrum, modulation, peaks, spectrum
 
 __all__ = [
     "Params",
@@ -24,6 +24,8 @@ __all__ = [
     "Peaks",
     "Spectrum",
     "IntegrationError",
+    "ModulationWarning",
+    "NoPhysicalRoot",
     "simulate",
     "simulate_many",
     "available_backends",
@@ -38,31 +40,58 @@ __version__ = "0.1.0"
 
 #: Submodules loaded on first use (``pendulum.multiscale.predict(...)``), so
 #: that ``import pendulum`` stays fast (SymPy and matplotlib load lazily).
+#: Every submodule is reachable under its own name: ``pendulum.simulation``
+#: and ``pendulum.spectral`` are the modules, ``pendulum.simulate`` and
+#: ``pendulum.spectrum`` the functions.
 _LAZY = (
+    "labels",
+    "paper",
+    "progress",
     "lagrangian",
+    "theory",
     "multiscale",
     "slowflow",
     "surfaces",
     "errata",
     "studies",
     "experiment",
+    "explorer",
+    "exercises",
+    "lab",
     "plots",
+    "tables",
     "widgets",
     "cli",
     "models",
     "params",
     "records",
-    "spectrum",
+    "simulation",
+    "spectral",
 )
+
+#: Names re-exported from a submodule that loads lazily (name -> modules tried in order).
+_LAZY_NAMES = {"NoPhysicalRoot": ("theory", "multiscale")}
 
 
 def __getattr__(name):
-    if name in _LAZY:
-        import importlib
+    import importlib
 
-        return importlib.import_module(f"{__name__}.{name}")
+    if name in _LAZY:
+        try:
+            return importlib.import_module(f"{__name__}.{name}")
+        except ModuleNotFoundError as exc:
+            if exc.name != f"{__name__}.{name}":
+                raise
+    elif name in _LAZY_NAMES:
+        for mod in _LAZY_NAMES[name]:
+            try:
+                value = getattr(importlib.import_module(f"{__name__}.{mod}"), name)
+            except (ModuleNotFoundError, AttributeError):
+                continue
+            globals()[name] = value
+            return value
     raise AttributeError(f"module 'pendulum' has no attribute {name!r}")
 
 
 def __dir__():
-    return sorted(set(globals()) | set(_LAZY))
+    return sorted(set(globals()) | set(_LAZY) | set(_LAZY_NAMES))

@@ -174,7 +174,7 @@ def main(argv=None) -> int:
     if args.command is None:
         parser.print_help()
         return 0
-    from .simulate import IntegrationError
+    from .simulation import IntegrationError
 
     try:
         return _simulate(args)

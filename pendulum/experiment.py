@@ -50,7 +50,7 @@ import numpy as np
 
 from .params import check_finite, check_positive
 from .records import Modulation, Trajectory
-from .spectrum import ModulationWarning, modulation
+from .spectral import ModulationWarning, modulation
 
 __all__ = [
     "analyse",
@@ -697,7 +697,7 @@ def synthetic_measurement(
     -------
     Measurement
     """
-    from .simulate import simulate
+    from .simulation import simulate
 
     length = check_positive("length", length)
     duration_s = check_positive("duration_s", duration_s)

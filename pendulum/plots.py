@@ -6,7 +6,7 @@ snapshots from :func:`pendulum.studies.evolution_snapshots`), draws them,
 and returns ``(fig, ax)`` or ``(fig, axes)``. Pass ``ax=`` (or ``axes=``) to
 draw into an existing figure. Nothing here calls ``plt.show()`` and nothing
 here computes physics; the FFT of :func:`pendulum.spectrum` is the only
-number-crunching, and it lives in :mod:`pendulum.spectrum`.
+number-crunching, and it lives in :mod:`pendulum.spectral`.
 
 Style
 -----
@@ -502,7 +502,7 @@ def spectrum(
     -------
     fig, ax
     """
-    from .spectrum import spectrum as _fft
+    from .spectral import spectrum as _fft
 
     fig, ax = _ax(ax, figsize=(5.6, 3.4))
     styles = {"x": "-", "y": "--"}

@@ -43,8 +43,8 @@ import numpy as np
 
 from .params import check_finite
 from .records import MODULATION_FIELDS, Modulation, Trajectory
-from .simulate import simulate, simulate_many
-from .spectrum import ModulationWarning, modulation, peaks
+from .simulation import simulate, simulate_many
+from .spectral import ModulationWarning, modulation, peaks
 
 __all__ = [
     "SweepTable",

@@ -52,8 +52,8 @@ from matplotlib.transforms import blended_transform_factory
 
 from .params import Params, check_positive
 from .records import Modulation, Trajectory
-from .simulate import DEFAULT_GAMMA, simulate
-from .spectrum import modulation, peaks, spectrum
+from .simulation import DEFAULT_GAMMA, simulate
+from .spectral import modulation, peaks, spectrum
 
 try:
     import ipywidgets as _w

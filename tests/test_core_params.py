@@ -46,3 +46,21 @@ def test_every_quantity_must_be_positive_and_finite(name, bad):
 def test_kappa_must_be_below_one():
     with pytest.raises(ValueError, match="kappa"):
         Params(l=1.0, m=1.0, k=9.81, M_star=0.1)  # kappa = 1 exactly
+
+
+def test_submodules_reachable_under_their_own_names():
+    import pendulum
+
+    assert callable(pendulum.simulate) and callable(pendulum.spectrum)
+    assert issubclass(pendulum.simulation.IntegrationError, RuntimeError)
+    assert pendulum.simulation.simulate is pendulum.simulate
+    assert pendulum.spectral.spectrum is pendulum.spectrum
+    assert issubclass(pendulum.ModulationWarning, UserWarning)
+    assert pendulum.ModulationWarning is pendulum.spectral.ModulationWarning
+    assert issubclass(pendulum.NoPhysicalRoot, ValueError)
+    for name in pendulum._LAZY:
+        try:
+            mod = getattr(pendulum, name)
+        except AttributeError:  # a planned module that does not exist yet
+            continue
+        assert mod.__name__ == f"pendulum.{name}"

@@ -8,8 +8,7 @@ from conftest import DEFAULT_BACKEND, HAS_HEYOKA, requires_heyoka
 
 import pendulum
 from pendulum import simulate, simulate_many
-from pendulum import simulate as simulate_module  # noqa: F401
-from pendulum.simulate import IntegrationError
+from pendulum.simulation import IntegrationError
 
 # ---------------------------------------------------------------- energy
 
@@ -74,8 +73,8 @@ def test_heyoka_and_scipy_agree_with_rod(model):
 
 @requires_heyoka
 def test_each_model_is_compiled_once():
-    from pendulum import simulate as sim_mod_fn  # noqa: F401
-    from pendulum.simulate import _TA_CACHE
+
+    from pendulum.simulation import _TA_CACHE
 
     simulate(0.01, 0.04, 0.08, 10.0)
     before = dict(_TA_CACHE)
@@ -329,8 +328,7 @@ def test_integrator_that_leaves_the_domain_raises(backend):
 def test_heyoka_outcome_other_than_time_limit_raises(monkeypatch):
     import heyoka as hy
 
-    from pendulum import simulate as _  # noqa: F401
-    from pendulum.simulate import _TA_CACHE
+    from pendulum.simulation import _TA_CACHE
 
     simulate(0.01, 0.04, 0.08, 1.0)  # make sure the integrator exists
     ta = next(v for k, v in _TA_CACHE.items() if k[0] == "reduced" and not k[3])

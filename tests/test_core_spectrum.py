@@ -7,7 +7,7 @@ import pytest
 
 import pendulum
 from pendulum import Modulation, Trajectory, modulation, peaks, spectrum
-from pendulum.spectrum import ModulationWarning
+from pendulum.spectral import ModulationWarning
 
 
 def _signal(freqs, amps, phases, dt=0.5, n=16000):
