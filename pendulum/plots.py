@@ -52,6 +52,15 @@ import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .labels import (
+    AXIS_LABELS,
+    COMPONENT_COLORS,
+    FIELD_TEX,
+    GEOMETRY_COLORS,
+    PALETTE,
+    SOURCE_COLORS,
+    SOURCE_LABELS,
+)
 from .records import Modulation, Trajectory
 
 
@@ -110,33 +119,9 @@ __all__ = [
     "typeset",
 ]
 
-#: The Okabe–Ito palette (Okabe & Ito 2008), safe for the common colour-vision deficiencies.
-PALETTE = {
-    "black": "#000000",
-    "orange": "#E69F00",
-    "sky": "#56B4E9",
-    "green": "#009E73",
-    "yellow": "#F0E442",
-    "blue": "#0072B2",
-    "vermillion": "#D55E00",
-    "purple": "#CC79A7",
-}
-
-#: Colours by role; the same role has the same colour in every figure.
-COLORS = {
-    "x": PALETTE["blue"],
-    "y": PALETTE["orange"],
-    "numerics": PALETTE["blue"],
-    "multiscale": PALETTE["vermillion"],
-    "slowflow": PALETTE["green"],
-    "experiment": PALETTE["purple"],
-    "pattern": PALETTE["sky"],
-    "ellipse": PALETTE["orange"],
-    "tangency": PALETTE["vermillion"],
-    "envelope": PALETTE["blue"],
-    "bob": PALETTE["black"],
-    "reference": PALETTE["black"],
-}
+#: The Okabe–Ito palette, and colours by role: from :mod:`pendulum.labels`, the one table.
+#: The same role has the same colour in every figure.
+COLORS = {**COMPONENT_COLORS, **SOURCE_COLORS, **GEOMETRY_COLORS}
 
 _CYCLE = [PALETTE[k] for k in ("blue", "orange", "green", "vermillion", "purple", "sky", "black")]
 
@@ -163,38 +148,12 @@ STYLE = {
     "mathtext.fontset": "dejavusans",
 }
 
-#: Axis labels (symbol and unit) of the paper's quantities.
-LABELS = {
-    "t": r"time $t$ ($1/\omega_y$)",
-    "x": r"$x$ ($l$)",
-    "y": r"$y$ ($l$)",
-    "omega": r"angular frequency $\omega$ ($\omega_y$)",
-    "amplitude": r"line amplitude ($l$)",
-    "kappa": r"coupling coefficient $\kappa$",
-    "alpha": r"release amplitude $\alpha$ ($l$), $x_0=\alpha$",
-    "sigma_x": r"main line $\sigma_x$ ($\omega_y$)",
-    "sigma_x_side": r"side line $\sigma_x'$ ($\omega_y$)",
-    "sigma_y": r"main line $\sigma_y$ ($\omega_y$)",
-    "sigma_y_side": r"side line $\sigma_y'$ ($\omega_y$)",
-    "delta_sigma": r"$\Delta\sigma=\sigma_y-\sigma_x$ ($\omega_y$)",
-    "zeta_x": r"modulation depth $\zeta_x$",
-    "zeta_y": r"modulation depth $\zeta_y$",
-    "period": r"modulation period $T$ ($1/\omega_y$)",
-}
+#: Axis labels (symbol and unit) of the paper's quantities (:data:`pendulum.labels.AXIS_LABELS`).
+LABELS = AXIS_LABELS
 
-_SYMBOL = {
-    "sigma_x": r"\sigma_x",
-    "sigma_x_side": r"\sigma_x'",
-    "sigma_y": r"\sigma_y",
-    "sigma_y_side": r"\sigma_y'",
-}
-
-_SOURCE_LABEL = {
-    "numerics": "numerics",
-    "multiscale": "multiple scales (paper)",
-    "slowflow": "resonant slow flow",
-    "experiment": "experiment",
-}
+# TeX of the four spectral lines, in the order they are drawn.
+_SYMBOL = {k: FIELD_TEX[k] for k in ("sigma_x", "sigma_x_side", "sigma_y", "sigma_y_side")}
+_SOURCE_LABEL = SOURCE_LABELS
 
 _MARKERS = {"multiscale": "-", "slowflow": "--", "experiment": ":"}
 

@@ -16,6 +16,8 @@ from typing import Any
 
 import numpy as np
 
+from .labels import FIELD_SYMBOLS
+
 __all__ = ["Trajectory", "Modulation", "MODULATION_FIELDS"]
 
 #: Field names of :class:`Modulation` that hold the paper's quantities.
@@ -30,16 +32,7 @@ MODULATION_FIELDS = (
     "period",
 )
 
-_SYMBOLS = {
-    "sigma_x": "σ_x",
-    "sigma_x_side": "σ_x′",
-    "sigma_y": "σ_y",
-    "sigma_y_side": "σ_y′",
-    "delta_sigma": "Δσ",
-    "zeta_x": "ζ_x",
-    "zeta_y": "ζ_y",
-    "period": "T",
-}
+_SYMBOLS = FIELD_SYMBOLS  # the one table: pendulum.labels
 
 
 @dataclass(frozen=True)

@@ -45,11 +45,12 @@ from typing import Any
 
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.colors import LinearSegmentedColormap, PowerNorm
+from matplotlib.colors import LinearSegmentedColormap, PowerNorm, to_rgb
 from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter, MaxNLocator, NullLocator
 from matplotlib.transforms import blended_transform_factory
 
+from .labels import COMPONENT_COLORS, FIELD_SYMBOLS, SOURCE_COLORS, SOURCE_LABELS
 from .params import Params, check_positive
 from .records import Modulation, Trajectory
 from .simulation import DEFAULT_GAMMA, simulate
@@ -95,9 +96,21 @@ FALLBACK_PERIOD = 1000.0
 
 # Style: legible on a projector.
 _FONT = 15
-_C_X, _C_Y, _C_ENV, _C_MS, _C_SF = "#1f5fa8", "#d9730d", "#222222", "#7a3db8", "#2a9d3c"
-_C_X_LIGHT = "#a9c4e6"
-_DENSITY_CMAP = LinearSegmentedColormap.from_list("pendulum_density", ["#dde8f6", "#6f96c8"])
+# Colours and labels: pendulum.labels, the one table of the package.
+_C_X, _C_Y = COMPONENT_COLORS["x"], COMPONENT_COLORS["y"]
+_C_ENV, _C_MS, _C_SF = (SOURCE_COLORS[k] for k in ("numerics", "multiscale", "slowflow"))
+
+
+def _lighten(colour: str, f: float) -> tuple[float, float, float]:
+    """``colour`` mixed with white, a fraction ``f`` of white."""
+    r, g, b = to_rgb(colour)
+    return (r + (1 - r) * f, g + (1 - g) * f, b + (1 - b) * f)
+
+
+_C_X_LIGHT = _lighten(_C_X, 0.65)
+_DENSITY_CMAP = LinearSegmentedColormap.from_list(
+    "pendulum_density", [_lighten(_C_X, 0.87), _lighten(_C_X, 0.4)]
+)
 _DENSITY_BINS = 150
 _DENSITY_SAMPLES = 6000  # longer records are drawn as a density, shorter ones as a line
 
@@ -105,7 +118,7 @@ _BEST_PREDICTION = ("slowflow", "multiscale")
 # Above this many samples (some 120 swings across ~450 pixels) x(t) is drawn as the
 # band between its envelopes: the same picture, far cheaper to rasterise.
 _BAND_SAMPLES = 3000
-_LABEL = {"numerics": "numerics", "multiscale": "paper's formula", "slowflow": "slow flow"}
+_LABEL = SOURCE_LABELS
 
 
 def _require_widgets():
@@ -811,7 +824,7 @@ class Explorer:
         )
         (L["xy_line"],) = ax_xy.plot([], [], lw=0.6, color=_C_X_LIGHT, label="whole record")
         (L["xy_win"],) = ax_xy.plot([], [], lw=2.0, color=_C_X, label="2 swings at t ≈ T/2")
-        (L["xy_ms"],) = ax_xy.plot([], [], lw=2.0, color=_C_MS, ls="--", label="paper's formula")
+        (L["xy_ms"],) = ax_xy.plot([], [], lw=2.0, color=_C_MS, ls="--", label=_LABEL["multiscale"])
         (L["xy0"],) = ax_xy.plot([], [], "o", color="k", ms=8, label="release")
         ax_xy.set_xlabel("x / l", fontsize=_FONT)
         ax_xy.set_ylabel("y / l", fontsize=_FONT)
@@ -844,10 +857,18 @@ class Explorer:
             )
             L["marks"][key] = (ln, tx)
         (L["sp_ms"],) = ax_sp.plot(
-            [], [], "v", transform=trans, color=_C_MS, ms=10, label="paper's formula"
+            [], [], "v", transform=trans, color=_C_MS, ms=10, label=_LABEL["multiscale"]
         )
         (L["sp_sf"],) = ax_sp.plot(
-            [], [], "D", transform=trans, color=_C_SF, ms=8, mfc="none", mew=2, label="slow flow"
+            [],
+            [],
+            "D",
+            transform=trans,
+            color=_C_SF,
+            ms=8,
+            mfc="none",
+            mew=2,
+            label=_LABEL["slowflow"],
         )
         ax_sp.set_xlabel("spectrum: angular frequency ω / ω_y", fontsize=_FONT)
         ax_sp.set_ylabel("amplitude", fontsize=_FONT)
@@ -944,13 +965,13 @@ class Explorer:
         win = (tr.t >= t_mid - 2 * math.pi) & (tr.t <= t_mid + 2 * math.pi)
         L["xy_win"].set_data(tr.x[win], tr.y[win])
         L["xy_ms"].set_data(*((ov[0][win], ov[1][win]) if ov is not None else ([], [])))
-        ms_label = "paper's formula" + ("" if ov is not None else " (n/a)")
+        ms_label = _LABEL["multiscale"] + ("" if ov is not None else " (n/a)")
         L["xy_legend"].get_texts()[2].set_text(ms_label)
         L["sp_legend"].get_texts()[2].set_text(
-            "paper's formula" + ("" if ms and ms.record and show else " (n/a)")
+            _LABEL["multiscale"] + ("" if ms and ms.record and show else " (n/a)")
         )
         L["sp_legend"].get_texts()[3].set_text(
-            "slow flow" + ("" if sf and sf.record and show else " (n/a)")
+            _LABEL["slowflow"] + ("" if sf and sf.record and show else " (n/a)")
         )
         A["xy"].set_xlim(-ext, ext)
         A["xy"].set_ylim(-ext, ext)
@@ -988,7 +1009,7 @@ class Explorer:
             ax.set_xlim(0, tr.t_max / unit)
             amp = _nice_ceil(1.08 * max(np.max(np.abs(s)), 1e-6))
             ax.set_ylim(-amp, amp)
-        legend = "black: envelope" + (", dashed: paper's formula" if ov is not None else "")
+        legend = "black: envelope" + (f", dashed: {_LABEL['multiscale']}" if ov is not None else "")
         L["x_title"].set_text(f"x(t)   {legend}")
         L["y_title"].set_text(f"y(t)   {legend}")
 
@@ -1257,11 +1278,7 @@ def normal_mode_widget(kappa: float = 0.05, gamma: float = DEFAULT_GAMMA, dpi: i
 
 # ------------------------------------------------------- validity widget
 _QUANTITY_LABEL = {
-    "period": "T",
-    "zeta_x": "ζ_x",
-    "sigma_x": "σ_x",
-    "sigma_y": "σ_y",
-    "delta_sigma": "Δσ",
+    k: FIELD_SYMBOLS[k] for k in ("period", "zeta_x", "sigma_x", "sigma_y", "delta_sigma")
 }
 
 
@@ -1357,7 +1374,7 @@ def validity_widget(
         ax_m.text(
             0.5,
             0.5,
-            "paper's formula: not available",
+            f"{_LABEL['multiscale']}: not available",
             transform=ax_m.transAxes,
             ha="center",
             fontsize=_FONT,
@@ -1369,10 +1386,12 @@ def validity_widget(
     ax_m.set_xlabel("κ", fontsize=_FONT)
     ax_m.set_ylabel(f"α  (x₀ = α, y₀ = {ratio:g} α)", fontsize=_FONT)
     ax_m.set_title(f"where the paper's {q} holds (reduced model)", fontsize=_FONT)
-    (c_ms,) = ax_c.semilogy([], [], "v-", color=_C_MS, ms=8, lw=2, label="paper's formula")
-    (c_sf,) = ax_c.semilogy([], [], "D-", color=_C_SF, ms=7, lw=2, mfc="none", label="slow flow")
-    ax_c.axhspan(1e-6, 0.01, color="#2a9d3c", alpha=0.08)
-    ax_c.axhline(0.01, color="#2a9d3c", lw=1, ls=":")
+    (c_ms,) = ax_c.semilogy([], [], "v-", color=_C_MS, ms=8, lw=2, label=_LABEL["multiscale"])
+    (c_sf,) = ax_c.semilogy(
+        [], [], "D-", color=_C_SF, ms=7, lw=2, mfc="none", label=_LABEL["slowflow"]
+    )
+    ax_c.axhspan(1e-6, 0.01, color=_C_SF, alpha=0.08)
+    ax_c.axhline(0.01, color=_C_SF, lw=1, ls=":")
     ax_c.set_xlim(kappas[0], kappas[-1])
     ax_c.set_ylim(1e-5, 2)
     ax_c.set_xlabel("κ", fontsize=_FONT)

@@ -156,7 +156,7 @@ def test_spectrum_marks_theory(run, measured):
     ticks = [ln for ln in ax.get_lines() if len(ln.get_xdata()) == 2]
     assert sorted(ln.get_xdata()[0] for ln in ticks) == sorted([0.98, 1.0, 0.99, 0.97])
     assert ax.get_xlim() == (0.0, 3.5)
-    assert any("multiple scales" in t.get_text() for t in _legend(ax).get_texts())
+    assert any("paper's formulas" in t.get_text() for t in _legend(ax).get_texts())
 
 
 def test_comparison(run, measured):
@@ -238,7 +238,7 @@ def test_sweep_one_quantity():
     _labelled(ax)
     assert [t.get_text() for t in _legend(ax).get_texts()] == [
         "numerics",
-        "multiple scales (paper)",
+        "paper's formulas",
     ]
 
 

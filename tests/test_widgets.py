@@ -253,7 +253,7 @@ def test_formula_without_a_physical_root_is_not_an_error():
     ex = Explorer(kappa=0.0, alpha=0.03, ratio=2.0, periods=1.0)
     assert ex.result.error is None
     assert ex.values["status_multiscale"] == "outside validity"
-    assert "paper&#x27;s formula: outside validity" in ex.readout.value
+    assert "paper&#x27;s formulas: outside validity" in ex.readout.value
     assert ex.values["T_numerics"] is None  # κ = 0 released from rest: planar, no modulation
 
 
@@ -262,7 +262,7 @@ def test_missing_theories_degrade_gracefully(monkeypatch):
     ex = Explorer(**FAST)
     assert ex.result.error is None
     assert ex.values["status_multiscale"] == ex.values["status_slowflow"] == "not available"
-    assert "paper&#x27;s formula: not available" in ex.readout.value
+    assert "paper&#x27;s formulas: not available" in ex.readout.value
     assert "slow flow: not available" in ex.readout.value
     assert ex.result.reference == "linear normal modes"
     assert ex.values["T_numerics"] is not None
