@@ -39,18 +39,17 @@ against undamped simulations).
 
 from __future__ import annotations
 
-import csv
-import io
 import math
 import warnings
 from dataclasses import dataclass, field, fields
-from typing import Any, NamedTuple
+from typing import Any
 
 import numpy as np
 
 from .params import check_finite, check_positive
 from .records import Modulation, Trajectory
 from .spectral import ModulationWarning, modulation
+from .tracker import Track, load_csv
 
 __all__ = [
     "analyse",
@@ -480,108 +479,6 @@ def analyse(
         if k in num.meta:
             meta[k] = num.meta[k]
     return Modulation(**values, source="experiment", meta=meta)
-
-
-# ================================================================= load_csv
-class Track(NamedTuple):
-    """Times (s) and positions of a tracked bob, as read by :func:`load_csv`."""
-
-    t: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-
-
-def _sniff(text: str, delimiter):
-    if delimiter is not None:
-        return delimiter
-    sample = "\n".join(text.splitlines()[:20])
-    for d in ("\t", ";", ","):
-        if d in sample:
-            return d
-    return None  # whitespace
-
-
-def load_csv(path, columns=("t", "x", "y"), delimiter: str | None = None) -> Track:
-    """Read a Tracker-like CSV export: a header line with column names, then numbers.
-
-    Tracker (physlets.org/tracker) exports a data table as text: an optional
-    first line with the track's name (``mass A``), a header line (``t,x,y``,
-    possibly with more columns such as ``vx``), then one row per frame; frames
-    where tracking failed have empty cells. Lines before the header are
-    skipped, as are rows with an empty or non-numeric cell in the wanted
-    columns (a :class:`UserWarning` says how many).
-
-    Parameters
-    ----------
-    path : str or path-like
-        The file.
-    columns : tuple of 3 str
-        Names of the time and the two position columns in the header,
-        compared case-insensitively and ignoring units in brackets
-        (``"t (s)"`` matches ``"t"``).
-    delimiter : str, optional
-        Field separator; default: the first of tab, ``;``, ``,`` seen in the
-        file, else whitespace.
-
-    Returns
-    -------
-    Track
-        ``(t, x, y)`` float arrays in the file's units; pass ``scale`` to
-        :func:`analyse` if ``x, y`` are pixels.
-
-    Raises
-    ------
-    ValueError
-        If no header line holds all of ``columns``, or fewer than two rows
-        hold numbers.
-    """
-    if len(columns) != 3 or not all(isinstance(c, str) for c in columns):
-        raise ValueError(f"columns must be three column names (time, x, y); got {columns!r}")
-    with open(path, encoding="utf-8-sig", newline="") as fh:
-        text = fh.read()
-    d = _sniff(text, delimiter)
-    rows = (
-        list(csv.reader(io.StringIO(text), delimiter=d))
-        if d is not None
-        else [line.split() for line in text.splitlines()]
-    )
-
-    def norm(cell: str) -> str:
-        return cell.split("(")[0].split("[")[0].strip().strip('"').lower()
-
-    wanted = [c.lower() for c in columns]
-    header = [h for h, row in enumerate(rows) if all(w in map(norm, row) for w in wanted)]
-    if not header:
-        raise ValueError(
-            f"no header line in {path!s} names all of the columns {columns!r}; pass the "
-            "file's column names as columns=(time, x, y)"
-        )
-    names = [norm(c) for c in rows[header[0]]]
-    idx = [names.index(w) for w in wanted]
-    data, skipped = [], 0
-    for row in rows[header[0] + 1 :]:
-        if not any(cell.strip() for cell in row):
-            continue
-        try:
-            vals = [float(row[i]) for i in idx]
-        except (IndexError, ValueError):
-            skipped += 1
-            continue
-        if not all(math.isfinite(v) for v in vals):
-            skipped += 1
-            continue
-        data.append(vals)
-    if skipped:
-        warnings.warn(
-            f"{skipped} row(s) of {path!s} had an empty or non-numeric cell in {columns!r} "
-            "and were skipped (frames where tracking failed)",
-            UserWarning,
-            stacklevel=2,
-        )
-    if len(data) < 2:
-        raise ValueError(f"{path!s} holds {len(data)} numeric row(s) under its header; need >= 2")
-    arr = np.array(data, dtype=float)
-    return Track(arr[:, 0], arr[:, 1], arr[:, 2])
 
 
 # ===================================================== synthetic measurements
