@@ -445,7 +445,11 @@ def spectrum(
         A measured record (:func:`pendulum.modulation`); its σ_x, σ_x′, σ_y,
         σ_y′ are labelled on the curves.
     theory : Modulation or sequence of Modulation, optional
-        Predictions; their lines are marked with ticks under the axis.
+        Predictions. Each predicted line is a stem at its frequency, as high as
+        its predicted amplitude where the theory gives one (the paper's formulas:
+        ``a``, ``|ζ_x| a``, ``b``, ``|ζ_y| b``, from ``meta``), so a wrong
+        modulation depth shows as a stem above or below the measured peak; a
+        line without a predicted amplitude is a short tick above the axis.
     components : sequence of {"x", "y"}
     window : float or "auto", optional
         Half-width of the frequency window centred between σ_x and σ_y (of
@@ -479,16 +483,32 @@ def spectrum(
         _label_lines(ax, modulation, components)
     for th in _theories(theory):
         colour = COLORS.get(th.source, PALETTE["purple"])
-        fs = [getattr(th, f) for f in _SYMBOL if getattr(th, f) is not None]
-        for k, f in enumerate(fs):
+        name = _SOURCE_LABEL.get(th.source, th.source)
+        amps = _predicted_amplitudes(th)
+        stems = [(getattr(th, f), amps[f]) for f in _SYMBOL if getattr(th, f) is not None]
+        tall = [(f, h) for f, h in stems if h is not None and h > floor]
+        ticks = [f for f, h in stems if h is None or h <= floor]
+        if tall:
+            fs, hs = zip(*tall, strict=True)
+            ax.vlines(fs, floor, hs, color=colour, lw=1.6, zorder=3)
+            ax.plot(
+                fs,
+                hs,
+                "D",
+                color=colour,
+                mfc="white",
+                mew=1.4,
+                ms=5,
+                zorder=4,
+                label=f"lines predicted by the {name} (stem height: predicted amplitude)",
+            )
+        for k, f in enumerate(ticks):
             ax.axvline(
                 f,
                 ymax=0.08,
                 color=colour,
                 lw=2.0,
-                label=f"lines predicted by {_SOURCE_LABEL.get(th.source, th.source)}"
-                if k == 0
-                else None,
+                label=f"lines predicted by the {name}" if k == 0 and not tall else None,
             )
     if window is not None:
         ref = modulation or (_theories(theory) or [None])[0]
@@ -507,6 +527,26 @@ def spectrum(
     _legend_below(ax, ncols=3)
     _tidy(ax)
     return fig, ax
+
+
+def _predicted_amplitudes(th: Modulation) -> dict[str, float | None]:
+    """Predicted amplitudes of the four lines, where the record's theory gives them.
+
+    The paper's solution (Eq. (39)) is ``x = a cos σ_x t + ζ_x a cos σ_x′ t`` and
+    likewise for ``y`` with ``b`` and ``ζ_y``; its record keeps ``a`` and ``b`` in
+    ``meta``. Other records give None (no amplitude known).
+    """
+    a, b = th.meta.get("a"), th.meta.get("b")
+    out: dict[str, float | None] = dict.fromkeys(_SYMBOL)
+    if a is not None:
+        out["sigma_x"] = abs(a)
+        if th.zeta_x is not None:
+            out["sigma_x_side"] = abs(th.zeta_x * a)
+    if b is not None:
+        out["sigma_y"] = abs(b)
+        if th.zeta_y is not None:
+            out["sigma_y_side"] = abs(th.zeta_y * b)
+    return out
 
 
 def _label_lines(ax, mod: Modulation, components):
@@ -544,17 +584,23 @@ def comparison(
     t_range: tuple[float, float] | None = None,
     spectrum_of: Trajectory | None = None,
 ):
-    """One row of ``fig:comparison``: numerical path, analytical path, spectrum.
+    """One row of the paper's Fig. 4 (``fig:comparison``): two paths and a spectrum.
+
+    The two path panels share their limits, so a wider or narrower analytic
+    pattern shows as one. Give each path over its own span (e.g. two of its own
+    modulation periods): a path cut at another span draws part of its pattern
+    twice, and that shows as a pale band.
 
     Parameters
     ----------
     numerical, analytical : Trajectory
         The integrated motion and the analytical solution sampled on a grid
-        (e.g. :func:`pendulum.multiscale.trajectory`).
+        (e.g. :func:`pendulum.studies.analytical_path`).
     measured : Modulation
         :func:`pendulum.modulation` of ``numerical`` (labels the spectrum).
     predicted : Modulation, optional
-        The theory's record (ticks under the spectrum).
+        The theory's record (stems at its lines, as high as its predicted
+        amplitudes; see :func:`spectrum`).
     axes : three Axes, optional
     t_range : (float, float), optional
         Time window of the two paths.
@@ -567,20 +613,48 @@ def comparison(
     fig, axes
     """
     if axes is None:
-        fig = plt.figure(figsize=(7.6, 7.6))
+        fig = plt.figure(figsize=(7.6, 7.8))
         gs = fig.add_gridspec(2, 2, height_ratios=[1.15, 1])
         axes = [fig.add_subplot(gs[0, 0]), fig.add_subplot(gs[0, 1]), fig.add_subplot(gs[1, :])]
     fig = axes[0].figure
-    trajectory(numerical, ax=axes[0], t_range=t_range, label="numerics", title="numerical", lw=0.15)
+    source = getattr(predicted, "source", "multiscale")
+    theory_name = _SOURCE_LABEL.get(source, source)
+    trajectory(
+        numerical,
+        ax=axes[0],
+        t_range=t_range,
+        label="numerics",
+        title=f"numerical, $0\\leq t\\leq{numerical.t_max:.0f}$",
+        lw=0.15,
+    )
     trajectory(
         analytical,
         ax=axes[1],
         t_range=t_range,
-        color=COLORS.get(getattr(predicted, "source", "multiscale"), COLORS["multiscale"]),
-        label="analytical",
-        title="analytical",
+        color=COLORS.get(source, COLORS["multiscale"]),
+        label=f"analytical ({theory_name})",
+        title=f"analytical, $0\\leq t\\leq{analytical.t_max:.0f}$",
         lw=0.15,
     )
+    lim = max(max(abs(v) for v in ax.get_xlim() + ax.get_ylim()) for ax in axes[:2])
+    for ax in axes[:2]:
+        ax.set_xlim(-lim, lim)
+        ax.set_ylim(-lim, lim)
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_major_locator(mpl.ticker.MaxNLocator(5, symmetric=True))
+        # The release point in black and white: vermillion means the paper's formulas.
+        leg = ax.get_legend()
+        for h in ax.get_lines():
+            if str(h.get_label()).startswith("release"):
+                h.set_color(COLORS["numerics"])
+                h.set_markerfacecolor("white")
+                h.set_markeredgewidth(1.5)
+        if leg:
+            for h, text in zip(leg.legend_handles, leg.texts, strict=False):
+                if text.get_text().startswith("release"):
+                    h.set_color(COLORS["numerics"])
+                    h.set_markerfacecolor("white")
+                    h.set_markeredgewidth(1.5)
     long = numerical if spectrum_of is None else spectrum_of
     spectrum(long, ax=axes[2], modulation=measured, theory=predicted)
     fig.suptitle(_label(numerical), fontsize=10)
