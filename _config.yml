@@ -49,6 +49,7 @@ bibtex_bibfiles:
   - book/references.bib # JB1 adds sphinxcontrib.bibtex itself when this is set
 
 html:
+  favicon: book/_ext/favicon.svg # hand-written SVG; without one every page requests a 404 /favicon.ico
   home_page_in_navbar: true
   use_repository_button: true
   use_issues_button: true

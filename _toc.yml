@@ -3,6 +3,7 @@ format: jb-book
 root: book/intro
 parts:
   - caption: The course
+    numbered: true # "1. The phenomenon"; figures "Fig. 1.2", exercises "Exercise 1.2"
     chapters:
       - file: book/01_phenomenon
       - file: book/02_lagrangian
@@ -16,6 +17,7 @@ parts:
       - file: book/explore
   - caption: Reference
     chapters:
+      - file: book/notation
       - file: book/errata
       - file: book/status
       - file: book/references
