@@ -142,8 +142,10 @@ STYLE = {
     "lines.markersize": 4.5,
     "xtick.labelsize": 9,
     "ytick.labelsize": 9,
-    "figure.dpi": 100,
-    "savefig.dpi": 100,
+    # 150 dpi: crisp on high-density screens; the book shows images at most at the page
+    # width, so a figure 7.5 in wide is downscaled, never blown up.
+    "figure.dpi": 150,
+    "savefig.dpi": 150,
     "figure.constrained_layout.use": True,
     "mathtext.fontset": "dejavusans",
 }
@@ -392,14 +394,16 @@ def trajectory(
     rec = traj if t_range is None else traj.window(*t_range)
     if label is None:
         label = f"{traj.model} model"
-    ax.plot(rec.x, rec.y, color=color or COLORS["numerics"], lw=lw, label=label)
+    ax.plot(rec.x, rec.y, color=color or COLORS["numerics"], lw=lw, label=label, rasterized=True)
     if mark_release:
-        ax.plot(
+        ax.plot(  # white with a dark edge: visible on any path colour, no theory's colour
             [rec.x[0]],
             [rec.y[0]],
             "o",
-            color=COLORS["tangency"],
-            ms=5,
+            color="white",
+            mec=PALETTE["black"],
+            mew=1.2,
+            ms=6,
             label=f"release at $t={rec.t[0]:g}$",
         )
     lim = 1.08 * max(np.max(np.abs(rec.x)), np.max(np.abs(rec.y)))
@@ -711,36 +715,67 @@ def evolution(
     axes = np.atleast_1d(axes).ravel()
     fig = axes[0].figure
     lim = 1.1 * max(np.max(np.abs(traj.x)), np.max(np.abs(traj.y)))
+    # The pattern is thousands of crossing lines. Drawn at about 8 samples per time unit
+    # (smooth at panel size), opaque, in the pattern colour mixed half with white and without
+    # antialiasing, each pixel is either background or pattern: the PNG shrinks tenfold
+    # (under 200 kB for nine panels at 150 dpi instead of 1.3 MB).
+    step = max(1, int(len(traj.t) / (8 * (traj.t[-1] - traj.t[0]) + 1)))
+    pattern_color = 1 - 0.5 * (1 - np.array(mpl.colors.to_rgb(COLORS["pattern"])))
+    # Tangency points: diamonds with a dark edge, a shape and an outline that set them
+    # apart from the orange ellipse they sit on; the bob is drawn on top of everything.
+    tangency_style = dict(
+        marker="D", ls="", ms=6.5, color=COLORS["tangency"], mec=PALETTE["black"], mew=0.7
+    )
+    bob_style = dict(marker="o", ls="", ms=5.5, color=COLORS["bob"], mec="white", mew=1.0)
     for k, (ax, snap) in enumerate(zip(axes, snapshots, strict=False)):
-        ax.plot(traj.x, traj.y, color=COLORS["pattern"], lw=0.3, alpha=0.55, zorder=1)
+        ax.plot(
+            traj.x[::step],
+            traj.y[::step],
+            color=pattern_color,
+            lw=0.5,
+            antialiased=False,
+            zorder=1,
+        )
         if envelope is not None:
-            ax.plot(envelope[0], envelope[1], ".", color=COLORS["envelope"], ms=0.8, zorder=2)
+            ax.plot(
+                envelope[0],
+                envelope[1],
+                ".",
+                color=COLORS["envelope"],
+                ms=1.8,
+                antialiased=False,
+                zorder=2,
+            )
         ex, ey = snap.ellipse
-        ax.plot(ex, ey, color=COLORS["ellipse"], lw=2.0, zorder=3)
+        ax.plot(ex, ey, color=COLORS["ellipse"], lw=1.8, zorder=3)
         # sense of rotation: an arrow along the ellipse, from the bob onwards
-        j = max(2, len(ex) // 12)
+        j = max(2, len(ex) // 10)
         if snap.rotation != 0:
             ax.annotate(
                 "",
                 xy=(ex[j], ey[j]),
                 xytext=(ex[0], ey[0]),
-                arrowprops=dict(arrowstyle="-|>", color=PALETTE["black"], lw=1.2),
-                zorder=5,
+                arrowprops=dict(
+                    arrowstyle="-|>", color=PALETTE["black"], lw=1.6, mutation_scale=16
+                ),
+                zorder=7,
             )
-        ax.plot(*snap.position, "o", color=COLORS["bob"], ms=4, zorder=5)
         tx, ty = snap.tangency
-        ax.plot(tx, ty, "o", color=COLORS["tangency"], ms=5, zorder=6)
+        ax.plot(tx, ty, zorder=6, **tangency_style)
         for p, q in zip(snap.tangency.T, snap.drift.T, strict=True):
             d = q - p
             if np.hypot(*d) > 1e-3 * lim:
-                d = d / np.hypot(*d) * 0.18 * lim
+                d = d / np.hypot(*d) * 0.22 * lim
                 ax.annotate(
                     "",
                     xy=(p[0] + d[0], p[1] + d[1]),
                     xytext=(p[0], p[1]),
-                    arrowprops=dict(arrowstyle="-|>", color=COLORS["tangency"], lw=1.0),
+                    arrowprops=dict(
+                        arrowstyle="-|>", color=COLORS["tangency"], lw=1.6, mutation_scale=14
+                    ),
                     zorder=6,
                 )
+        ax.plot(*snap.position, zorder=8, **bob_style)
         sense = {1: "counter-clockwise", -1: "clockwise", 0: "planar"}[snap.rotation]
         when = f"t={snap.t:.0f}" if period is None else rf"t={snap.t / period:.2f}\,T"
         ax.set_title(f"({chr(97 + k)}) ${when}$, {sense}", fontsize=8.5)
@@ -756,32 +791,53 @@ def evolution(
         ax.set_ylabel(LABELS["y"])
     # one legend for the whole figure
     handles = [
-        mpl.lines.Line2D([], [], color=COLORS["pattern"], lw=1.5, label="pattern over the record"),
+        mpl.lines.Line2D([], [], color=pattern_color, lw=2.0, label="pattern over the record"),
         mpl.lines.Line2D([], [], color=COLORS["ellipse"], lw=2.0, label="short-term ellipse"),
-        mpl.lines.Line2D([], [], marker="o", ls="", color=COLORS["bob"], label="bob"),
-        mpl.lines.Line2D(
-            [], [], marker="o", ls="", color=COLORS["tangency"], label="points of tangency"
-        ),
+        mpl.lines.Line2D([], [], label="bob", **bob_style),
+        mpl.lines.Line2D([], [], label="points of tangency", **tangency_style),
     ]
     if envelope is not None:
         handles.insert(
             1,
-            mpl.lines.Line2D([], [], marker=".", ls="", color=COLORS["envelope"], label="envelope"),
+            mpl.lines.Line2D(
+                [], [], marker=".", ms=6, ls="", color=COLORS["envelope"], label="envelope"
+            ),
         )
-    fig.legend(handles=handles, loc="outside lower center", ncols=len(handles), fontsize=8)
+    fig.legend(handles=handles, loc="outside lower center", ncols=3, fontsize=8.5)
     return fig, axes[:n]
 
 
 # -------------------------------------------------------------------- energy
 @_styled
-def energy(trajs: Trajectory | Sequence[Trajectory], ax=None, labels=None):
-    """Relative energy error ``|E(t) − E(0)| / E(0)`` against time.
+def energy(
+    trajs: Trajectory | Sequence[Trajectory],
+    ax=None,
+    labels=None,
+    *,
+    signed: bool = False,
+    unit: float | None = None,
+    unit_label: str | None = None,
+):
+    """Relative energy error against time.
+
+    By default ``|E(t) − E(0)| / E(0)`` on a logarithmic axis, with machine epsilon
+    marked. With ``signed=True`` the signed error ``(E(t) − E(0)) / E(0)`` on a linear
+    axis, optionally in multiples of ``unit`` (e.g. machine epsilon): the way to see
+    whether an error is a drift, an oscillation or a random walk of round-off, which a
+    logarithmic axis of its absolute value hides (every zero crossing there is a spike
+    and a walk away from zero looks like a step).
 
     Parameters
     ----------
     trajs : Trajectory or sequence of Trajectory
     ax : Axes, optional
     labels : sequence of str, optional
+    signed : bool
+        Plot the signed error on a linear axis (keyword-only).
+    unit : float, optional
+        With ``signed``, divide the error by this (keyword-only).
+    unit_label : str, optional
+        How the y label names ``unit``, e.g. ``r"$\varepsilon$"`` (keyword-only).
 
     Returns
     -------
@@ -792,24 +848,45 @@ def energy(trajs: Trajectory | Sequence[Trajectory], ax=None, labels=None):
         trajs = [trajs]
     if labels is None:
         labels = [f"{tr.model} model, {tr.backend} (tol {tr.tol:.1e})" for tr in trajs]
+    if unit is not None and not (signed and unit > 0):
+        raise ValueError(f"unit must be a positive number and needs signed=True; got {unit!r}")
     eps = np.finfo(float).eps
     for tr, lab in zip(trajs, labels, strict=True):
         e = tr.energy()
-        ax.semilogy(tr.t, np.maximum(np.abs(e - e[0]) / abs(e[0]), eps / 10), lw=0.7, label=lab)
-    ax.axhline(eps, color=PALETTE["black"], ls=":", lw=0.8, label="machine epsilon")
+        rel = (e - e[0]) / abs(e[0])
+        if signed:
+            ax.plot(tr.t, rel / (unit or 1.0), lw=0.7, label=lab)
+        else:
+            ax.semilogy(tr.t, np.maximum(np.abs(rel), eps / 10), lw=0.7, label=lab)
     ax.set_xlabel(LABELS["t"])
-    ax.set_ylabel(r"$|E(t)-E(0)|\,/\,E(0)$")
-    ax.set_ylim(eps / 10, None)
-    ax.legend(loc="lower right")
+    if signed:
+        ax.axhline(0.0, color=PALETTE["black"], lw=0.6)
+        per = "" if unit is None else f" (units of {unit_label or f'{unit:.3g}'})"
+        ax.set_ylabel(r"$(E(t)-E(0))\,/\,E(0)$" + per)
+    else:
+        ax.axhline(eps, color=PALETTE["black"], ls=":", lw=0.8, label="machine epsilon")
+        ax.set_ylabel(r"$|E(t)-E(0)|\,/\,E(0)$")
+        ax.set_ylim(eps / 10, None)
+    _legend_below(ax)
     _tidy(ax)
     return fig, ax
 
 
 @_styled
-def deviation(reference: Trajectory, other: Trajectory, ax=None, label: str | None = None):
+def deviation(
+    reference: Trajectory,
+    other: Trajectory,
+    ax=None,
+    label: str | None = None,
+    *,
+    decades: float = 4.0,
+):
     """Distance ``|r_other(t) − r_reference(t)|`` between two trajectories.
 
-    Both must be sampled on the same grid.
+    Both must be sampled on the same grid. The logarithmic axis shows ``decades``
+    decades below the largest distance: the two runs start at the same point, so the
+    distance starts at zero, and an axis down to round-off would spend most of its
+    height on the first instants.
 
     Returns
     -------
@@ -817,20 +894,25 @@ def deviation(reference: Trajectory, other: Trajectory, ax=None, label: str | No
     """
     if len(reference.t) != len(other.t) or not np.allclose(reference.t, other.t):
         raise ValueError("reference and other must be sampled on the same time grid")
+    if not decades > 0:
+        raise ValueError(f"decades must be a positive number; got {decades!r}")
     fig, ax = _ax(ax, figsize=(5.6, 2.8))
     d = np.hypot(other.x - reference.x, other.y - reference.y)
     r0 = math.hypot(reference.x0, reference.y0)
+    rel = np.maximum(d / r0, 1e-16)
     ax.semilogy(
         reference.t,
-        np.maximum(d / r0, 1e-16),
+        rel,
         color=COLORS["numerics"],
-        lw=0.6,
+        lw=0.5,
         label=label or f"{other.model} − {reference.model}",
+        rasterized=True,
     )
+    ax.set_ylim(rel.max() * 10.0**-decades, rel.max() * 2)
     ax.set_xlabel(LABELS["t"])
     ax.set_ylabel(r"$|\mathbf{r}_2-\mathbf{r}_1|\,/\,r_0$")
-    ax.set_title(_label(reference))
-    ax.legend(loc="lower right")
+    ax.set_title(_label(reference), loc="left", fontsize=9)
+    _legend_below(ax)
     _tidy(ax)
     return fig, ax
 
@@ -1199,7 +1281,10 @@ def animation(
         ax.set_xlabel(LABELS["x"])
         ax.set_ylabel(LABELS["y"])
         _tidy(ax)
-        (past,) = ax.plot([], [], color=COLORS["pattern"], lw=0.3, alpha=0.7, label="pattern")
+        # the faint pattern opaque, light and without antialiasing: each pixel is background
+        # or pattern, which keeps the frames small (see evolution)
+        light = 1 - 0.55 * (1 - np.array(mpl.colors.to_rgb(COLORS["pattern"])))
+        (past,) = ax.plot([], [], color=light, lw=0.5, antialiased=False, label="pattern")
         (recent,) = ax.plot([], [], color=COLORS["ellipse"], lw=1.8, label="last oscillation")
         (bob,) = ax.plot([], [], "o", color=COLORS["bob"], ms=6, label="bob")
         title = ax.set_title("", fontsize=11)
@@ -1231,12 +1316,18 @@ def animation(
 
 
 def animation_html(
-    traj: Trajectory, embed_limit_mb: float = 3.0, frame_format: str = "jpeg", **kwargs
+    traj: Trajectory,
+    embed_limit_mb: float = 3.0,
+    frame_format: str = "jpeg",
+    *,
+    quality: int = 60,
+    **kwargs,
 ) -> str:
-    """:func:`animation` as self-contained HTML/JavaScript (``to_jshtml``).
+    """:func:`animation` as self-contained HTML/JavaScript (matplotlib's ``HTMLWriter``).
 
     The frames are embedded as JPEG by default: the dense pattern makes PNG
-    frames four times larger. About 15 kB per frame at the default size.
+    frames four times larger. At the default size and ``quality`` a frame
+    takes about 12 kB (16 kB in the page, base64-encoded).
 
     Parameters
     ----------
@@ -1245,10 +1336,25 @@ def animation_html(
         matplotlib's ``animation.embed_limit``; frames beyond it are dropped
         (with a warning), so keep the animation below it.
     frame_format : {"jpeg", "png"}
+    quality : int
+        JPEG quality, 1 to 95 (keyword-only); ignored for PNG.
     **kwargs
         Passed to :func:`animation`.
     """
+    import tempfile
+    from pathlib import Path
+
+    from matplotlib.animation import HTMLWriter
+
+    if frame_format not in ("jpeg", "png"):
+        raise ValueError(f"frame_format must be 'jpeg' or 'png'; got {frame_format!r}")
+    if isinstance(quality, bool) or not isinstance(quality, int) or not 1 <= quality <= 95:
+        raise ValueError(f"quality must be an integer from 1 to 95; got {quality!r}")
     anim = animation(traj, **kwargs)
     rc = {"animation.embed_limit": embed_limit_mb, "animation.frame_format": frame_format}
-    with mpl.rc_context(rc):
-        return anim.to_jshtml(default_mode="loop")
+    savefig = {"pil_kwargs": {"quality": quality}} if frame_format == "jpeg" else {}
+    with mpl.rc_context(rc), tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp, "animation.html")
+        writer = HTMLWriter(fps=1000 / anim._interval, embed_frames=True, default_mode="loop")
+        anim.save(str(path), writer=writer, savefig_kwargs=savefig)
+        return path.read_text()
