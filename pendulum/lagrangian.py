@@ -76,6 +76,7 @@ __all__ = [
     "amplitude_ratios",
     "reduced_equations",
     "reduced_lagrangian",
+    "sphere_lagrangian",
     "model_lagrangian",
     "model_equations",
     "model_accelerations",
@@ -113,6 +114,7 @@ STATE_SYMBOLS = dict(
 MODEL_COORDINATES = {
     "linear": (x, y),
     "reduced": (x, y),
+    "sphere": (x, y),
     "rod": (x, y, X),
     "exact": (x, y, X),
 }
@@ -446,6 +448,26 @@ def reduced_lagrangian() -> sp.Expr:
     )
 
 
+def sphere_lagrangian() -> sp.Expr:
+    """Lagrangian of the ``sphere`` model (dimensionless).
+
+    :func:`reduced_lagrangian` with the exact spherical height
+    ``z_c = 1 - sqrt(1 - x^2 - y^2)`` of the paper's Eq. (3)
+    (``eq:coordinate_zc``) kept whole in both the vertical kinetic energy and
+    the potential:
+    ``L = x'^2/(2(1-kappa)) + y'^2/2 + (x x' + y y')^2/(2 w) - (1 - sqrt(w))``,
+    ``w = 1 - x^2 - y^2``.
+    """
+    h = sp.Rational(1, 2)
+    w = 1 - x**2 - y**2
+    return (
+        h * _d(x) ** 2 / (1 - kappa)
+        + h * _d(y) ** 2
+        + h * (x * _d(x) + y * _d(y)) ** 2 / w
+        - (1 - sp.sqrt(w))
+    )
+
+
 def _quadratic_part(L: sp.Expr, coords) -> sp.Expr:
     delta = sp.Dummy("delta")
     scale = {}
@@ -460,9 +482,10 @@ def model_lagrangian(name: str, rigid: bool = False) -> sp.Expr:
 
     Parameters
     ----------
-    name : {"linear", "reduced", "rod", "exact"}
+    name : {"linear", "reduced", "sphere", "rod", "exact"}
         ``linear`` is the quadratic part of :func:`reduced_lagrangian`;
-        ``reduced`` is :func:`reduced_lagrangian`; ``rod`` is ``eq:Lxy`` and
+        ``reduced`` is :func:`reduced_lagrangian`; ``sphere`` is
+        :func:`sphere_lagrangian`; ``rod`` is ``eq:Lxy`` and
         ``exact`` the untruncated Lagrangian, both made dimensionless.
     rigid : bool
         ``rod``/``exact`` only: the rigid support ``kappa = 0``, i.e.
@@ -471,10 +494,14 @@ def model_lagrangian(name: str, rigid: bool = False) -> sp.Expr:
     """
     if name == "reduced":
         return reduced_lagrangian()
+    if name == "sphere":
+        return sphere_lagrangian()
     if name == "linear":
         return _quadratic_part(reduced_lagrangian(), (x, y))
     if name not in ("rod", "exact"):
-        raise ValueError(f"name must be one of 'linear', 'reduced', 'rod', 'exact'; got {name!r}")
+        raise ValueError(
+            f"name must be one of 'linear', 'reduced', 'sphere', 'rod', 'exact'; got {name!r}"
+        )
     L = dimensionless(lagrangian(exact=(name == "exact")))
     if rigid:
         # The rod's energy X'**2 gamma/2 + X**2/(2 kappa) vanishes with X = 0.

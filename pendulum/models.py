@@ -1,4 +1,4 @@
-"""Equations of motion and conserved energies of the four pendulum models.
+"""Equations of motion and conserved energies of the five pendulum models.
 
 All models are dimensionless: time is measured in ``1/omega_y`` and lengths
 in the string length ``l``, as in the paper. A model is *data*: a name, the
@@ -16,12 +16,18 @@ Models
 ``linear``
     The Lissajous limit: ``x'' = -(1 - kappa) x``, ``y'' = -y``.
 ``reduced``
-    The paper's two-dimensional equations (``eq:simplified equations``),
+    The paper's two-dimensional equations, Eq. (18) (``eq:simplified equations``),
     from the Lagrangian
     ``L = xdot**2/(2(1-kappa)) + ydot**2/2 + (x xdot + y ydot)**2/2 - (x**2 + y**2)/2``.
+``sphere``
+    The reduced model with the exact spherical height
+    ``z_c = 1 - sqrt(1 - x**2 - y**2)`` of the paper's Eq. (3)
+    (``eq:coordinate_zc``) kept whole instead of its paraboloid
+    truncation ``(x**2 + y**2)/2``. It isolates the sphere-against-paraboloid
+    effect from the rod's reduction; see :func:`_sphere_rhs`.
 ``rod``
     The three-degree-of-freedom equations with the rod coordinate ``X``
-    (``eq:3D equations``), parameters ``kappa`` and ``gamma``.
+    (Eq. (7), ``eq:3D equations``), parameters ``kappa`` and ``gamma``.
 ``exact``
     The same apparatus with the exact geometry
     ``z_c = 1 - sqrt(1 - x**2 - y**2)`` in both the kinetic and the
@@ -112,6 +118,44 @@ def _reduced_energy(s, kappa, gamma):
     )
 
 
+# ---------------------------------------------------------------- sphere
+def _sphere_rhs(s, kappa, gamma, sqrt):
+    """Right-hand side of the ``sphere`` model.
+
+    The Lagrangian is that of the reduced model, the paper's Eq. (18)
+    (``eq:simplified equations``), with the bob's height kept as the exact
+    spherical ``z_c = 1 - sqrt(1 - r**2)`` of Eq. (3) (``eq:coordinate_zc``):
+
+    ``L = xdot**2/(2(1-kappa)) + ydot**2/2 + (x xdot + y ydot)**2/(2 w) - (1 - sqrt(w))``,
+    ``w = 1 - x**2 - y**2``.
+
+    Its mass matrix is ``diag(c, 1) + r r^T / w`` with ``c = 1/(1-kappa)``
+    and its generalised force ``-h (x, y)`` with
+    ``h = v**2/w + u**2/w**2 + 1/sqrt(w)``, ``u = x xdot + y ydot``. Cramer's
+    rule gives ``xdd = -h w x / D``, ``ydd = -h w c y / D`` with
+    ``D = c (w + y**2) + x**2``. With ``kappa = 0`` it is the spherical
+    pendulum; expanded to fourth order in ``r`` it is the reduced model plus
+    the potential ``r**4/8``. ``gamma`` is unused (no rod).
+    """
+    x, y, vx, vy = s
+    c = 1 / (1 - kappa)
+    w, h = _exact_terms(x, y, vx, vy, sqrt)
+    hw = h * w / (c * (w + y * y) + x * x)
+    return [vx, vy, -hw * x, -hw * c * y]
+
+
+def _sphere_energy(s, kappa, gamma):
+    """Conserved energy of the ``sphere`` model (kinetic + ``1 - sqrt(w)``)."""
+    x, y, vx, vy = s
+    w = 1 - x**2 - y**2
+    return (
+        0.5 * vx**2 / (1 - kappa)
+        + 0.5 * vy**2
+        + 0.5 * (x * vx + y * vy) ** 2 / w
+        + (1 - np.sqrt(w))
+    )
+
+
 # ------------------------------------------------------------------- rod
 def _solve_with_rod(m11, m12, m22, f1, f2, fX, gamma):
     """Solve the 3x3 system whose rod row is ``xdd + (1+gamma) Xdd = fX``.
@@ -198,10 +242,23 @@ MODELS: dict[str, Model] = {
         _P,
         _reduced_rhs,
         _reduced_energy,
-        "paper's 2-D equations, eq:simplified equations",
+        "paper's 2-D equations, Eq. (18) (eq:simplified equations)",
+    ),
+    "sphere": Model(
+        "sphere",
+        _XY,
+        _P,
+        _sphere_rhs,
+        _sphere_energy,
+        "2-D reduced model with the exact spherical height, Eq. (3) (eq:coordinate_zc)",
     ),
     "rod": Model(
-        "rod", _XYX, _P, _rod_rhs, _rod_energy, "3-DOF equations with rod, eq:3D equations"
+        "rod",
+        _XYX,
+        _P,
+        _rod_rhs,
+        _rod_energy,
+        "3-DOF equations with rod, Eq. (7) (eq:3D equations)",
     ),
     "exact": Model(
         "exact",
@@ -238,7 +295,7 @@ def get_model(name: str, kappa: float | None = None) -> Model:
     Parameters
     ----------
     name : str
-        One of ``"linear"``, ``"reduced"``, ``"rod"``, ``"exact"``.
+        One of ``"linear"``, ``"reduced"``, ``"sphere"``, ``"rod"``, ``"exact"``.
     kappa : float, optional
         If given and zero, return the rigid-support variant of ``rod`` and
         ``exact`` (whose rod coordinate is identically zero).

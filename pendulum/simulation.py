@@ -201,9 +201,9 @@ def _prepare(kappa, x0, y0, t_max, n, model, gamma, vx0, vy0, backend, rod_start
         raise ValueError(f"n (number of samples) must be an integer n >= 2; got {n!r}")
     if rod_start not in _ROD_STARTS:
         raise ValueError(f"rod_start must be one of {_ROD_STARTS}; got {rod_start!r}")
-    if model == "exact" and x0 * x0 + y0 * y0 >= 1:
+    if model in ("exact", "sphere") and x0 * x0 + y0 * y0 >= 1:
         raise ValueError(
-            f"the exact model needs the bob below the suspension: x0**2 + y0**2 < 1; "
+            f"the {model} model needs the bob below the suspension: x0**2 + y0**2 < 1; "
             f"got x0={x0!r}, y0={y0!r}"
         )
     backend = _resolve_backend(backend)
@@ -283,7 +283,7 @@ def simulate(
     n : int, optional
         Number of evenly spaced samples on ``[0, t_max]`` (``n >= 2``).
         Default ``ceil(4 t_max) + 1``.
-    model : {"reduced", "linear", "rod", "exact"}
+    model : {"reduced", "linear", "sphere", "rod", "exact"}
         See :mod:`pendulum.models`.
     gamma : float
         Rod-to-bob mass ratio ``M*/m`` (``rod`` and ``exact``), ``> 0``.

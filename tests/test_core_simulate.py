@@ -284,7 +284,7 @@ def test_rod_started_at_rest_rings_the_fast_mode():
         (dict(t_max=math.inf), "t_max"),
         (dict(n=1), "n"),
         (dict(n=2.5), "n"),
-        (dict(model="sphere"), "model"),
+        (dict(model="cone"), "model"),
         (dict(backend="fortran"), "backend"),
         (dict(gamma=0.0, model="rod"), "gamma"),
         (dict(model="exact", x0=0.8, y0=0.6), "x0"),
