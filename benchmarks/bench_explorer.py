@@ -21,7 +21,8 @@ import statistics
 import time
 
 import pendulum
-from pendulum.widgets import EXPLORER_MODELS, Explorer
+from pendulum.explorer import EXPLORER_MODELS
+from pendulum.widgets import Explorer
 
 BUDGET = 0.3  # seconds per update
 
@@ -51,8 +52,6 @@ def main() -> None:
         f"first Explorer() (compiles the integrator, JIT of NAFF): "
         f"wall {time.perf_counter() - w0:.2f} s, cpu {time.process_time() - c0:.2f} s"
     )
-    supported = ex.damping_supported
-    print(f"simulate(damping=...) supported: {supported}")
     print()
     print(
         f"{'model':<8} {'control':<8} {'n':>3} {'wall med':>9} {'wall max':>9} {'cpu med':>8} "
@@ -64,8 +63,6 @@ def main() -> None:
         ex.set(model=model, **DEFAULTS)  # first use of this model compiles it
         first = time.perf_counter() - w0
         for control, values in MOVES.items():
-            if control == "damping" and not supported:
-                continue
             walls, cpus, parts = [], [], {s: [] for s in STAGES}
             redrawn = 0  # updates that redrew at least one cached panel
             for _ in range(args.repeat):

@@ -1,14 +1,18 @@
 """Command line: ``python -m pendulum simulate ...``.
 
 Prints the modulation measured from a simulation beside the paper's
-multiple-scales prediction and the resonant slow flow. Invalid arguments
-give a one-line error and exit code 2.
+formulas (method of multiple scales) and the resonant slow flow, both from
+:mod:`pendulum.theory`. Every argument is validated before the run; any error
+is one line on stderr with exit code 2, never a traceback; Ctrl-C prints one
+line and exits with code 130. The default record length follows the
+package's one policy, :func:`pendulum.studies.record_length`.
 """
 
 from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 import warnings
 
@@ -93,31 +97,87 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: The theories printed beside the numerics, in their registry names.
+THEORIES = ("multiscale", "slowflow")
+#: Modulation periods in the default record (the package's record-length policy).
+N_PERIODS = 8
+
+
 def _predictions(kappa, x0, y0):
-    from . import multiscale, slowflow
+    from .theory import get as get_theory
 
     out, notes = [], []
-    for name, mod in (("multiscale", multiscale), ("slowflow", slowflow)):
+    for name in THEORIES:
         try:
-            out.append(mod.predict(kappa, x0, y0))
-        except ValueError as exc:  # NoPhysicalRoot and domain limits
+            out.append(get_theory(name).predict(kappa, x0, y0))
+        except (ValueError, ArithmeticError) as exc:  # NoPhysicalRoot and domain limits
             notes.append(f"{name}: {exc}")
     return out, notes
+
+
+def _writable(option: str, path: str) -> None:
+    """Refuse, before any work, a path that cannot be written."""
+    if not path:
+        raise ValueError(f"{option} needs a file name; got an empty one")
+    folder = os.path.dirname(os.path.abspath(path))
+    if os.path.isdir(path):
+        raise ValueError(f"{option} {path!r} is a folder; give a file name")
+    if not os.path.isdir(folder):
+        raise ValueError(f"{option} {path!r}: the folder {folder!r} does not exist")
+    if not os.access(folder, os.W_OK):
+        raise ValueError(f"{option} {path!r}: the folder {folder!r} is not writable")
+
+
+def _check_arguments(args) -> None:
+    """Every argument, validated before the run (the package's own messages)."""
+    import pendulum
+
+    from .params import check_positive
+
+    if args.length is not None:
+        check_positive("--length", args.length)
+    if args.n is not None and args.n < 2:
+        raise ValueError(f"--n must be at least 2 samples; got {args.n}")
+    if args.t_max is not None:
+        check_positive("t_max", args.t_max)
+    if args.csv is not None:
+        _writable("--csv", args.csv)
+    if args.plot is not None:
+        _writable("--plot", args.plot)
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        kinds = FigureCanvasAgg.get_supported_filetypes()
+        ext = os.path.splitext(args.plot)[1].lstrip(".").lower()
+        if ext not in kinds:
+            raise ValueError(
+                f"--plot {args.plot!r}: the file type must be one of {', '.join(sorted(kinds))}"
+            )
+    # the release, model, gamma, damping and backend: a one-step run
+    pendulum.simulate(
+        args.kappa, args.x0, args.y0, 1.0, n=2, model=args.model, gamma=args.gamma,
+        backend=args.backend, damping=args.damping,
+    )  # fmt: skip
+
+
+def _record_length(args) -> float:
+    from .studies.policy import record_length
+    from .theory import get as get_theory
+
+    if args.t_max is not None:
+        return args.t_max
+    try:
+        T = get_theory("slowflow").predict(args.kappa, args.x0, args.y0).period
+    except (ValueError, ArithmeticError):
+        T = None
+    return record_length(T, args.kappa, n_periods=N_PERIODS)
 
 
 def _simulate(args):
     import pendulum
 
-    from . import slowflow
-
-    t_max = args.t_max
-    if t_max is None:
-        try:
-            T = slowflow.period(args.kappa, args.x0, args.y0)
-        except ValueError:
-            T = None
-        t_max = max(2000.0, 8 * T) if T else 2000.0
-        t_max = min(t_max, 2e5)
+    _check_arguments(args)
+    t_max = _record_length(args)
+    print(f"pendulum: integrating to t_max={t_max:g} (Ctrl-C stops)", flush=True)
     traj = pendulum.simulate(
         args.kappa, args.x0, args.y0, t_max, n=args.n, model=args.model, gamma=args.gamma,
         backend=args.backend, damping=args.damping,
@@ -136,14 +196,13 @@ def _simulate(args):
     for note in notes:
         print(f"note: {note}")
     if args.length is not None:
-        from .params import check_positive
+        from .explorer import time_unit
 
-        g = 9.81
-        length = check_positive("--length", args.length)
-        scale = math.sqrt(length / g)
+        scale = time_unit(args.length)
         for m in (num, *preds):
             if m.period is not None:
-                print(f"T [{m.source}] = {m.period * scale:.4g} s  (l = {length:g} m)")
+                secs = m.period * scale
+                print(f"T [{m.source}] = {m.period:.6g} ({secs:.4g} s at l = {args.length:g} m)")
     if args.csv:
         traj.to_csv(args.csv)
         print(f"wrote {args.csv}")
@@ -167,21 +226,66 @@ def _plot(traj, num, preds, path):
         fig.savefig(path, dpi=120)
 
 
-def main(argv=None) -> int:
-    """Entry point; returns the exit code."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    if args.command is None:
-        parser.print_help()
-        return 0
-    from .simulation import IntegrationError
+def _one_line(exc: BaseException) -> str:
+    """An exception as one line: its message's first line, or its type."""
+    if isinstance(exc, MemoryError):
+        return (
+            "not enough memory for this run; shorten --t-max or lower --n "
+            "(each sample holds 5 to 7 numbers of 8 bytes)"
+        )
+    text = str(exc).strip()
+    first = text.splitlines()[0] if text else ""
+    if isinstance(exc, ValueError | OSError) and first:
+        return first
+    return f"{type(exc).__name__}: {first}" if first else type(exc).__name__
 
-    try:
-        return _simulate(args)
-    except (ValueError, IntegrationError, OSError) as exc:
-        msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-        print(f"pendulum: error: {msg}", file=sys.stderr)
+
+def _run(args) -> int:
+    """Run the command in a worker thread; Ctrl-C in the main thread stops it at once.
+
+    The integrators spend long stretches in compiled code that never returns
+    to Python, where a ``KeyboardInterrupt`` could be raised; the main thread
+    only waits, so it sees Ctrl-C immediately, prints one line and ends the
+    process (exit code 130), worker included.
+    """
+    import threading
+
+    result: dict = {}
+
+    def work():
+        try:
+            result["code"] = _simulate(args)
+        except BaseException as exc:  # reported by the main thread, never a traceback
+            result["error"] = exc
+
+    worker = threading.Thread(target=work, name="pendulum-cli", daemon=True)
+    worker.start()
+    while worker.is_alive():
+        worker.join(0.1)
+    if "error" in result:
+        print(f"pendulum: error: {_one_line(result['error'])}", file=sys.stderr)
         return 2
+    return result.get("code", 0)
+
+
+def _interrupted() -> None:
+    sys.stdout.flush()
+    print("pendulum: interrupted", file=sys.stderr, flush=True)
+    os._exit(130)  # also ends a worker thread stuck in compiled code
+
+
+def main(argv=None) -> int:
+    """Entry point; returns the exit code (0, 2 for any error; 130 after Ctrl-C)."""
+    try:
+        parser = build_parser()
+        args = parser.parse_args(argv)
+        if args.command is None:
+            parser.print_help()
+            return 0
+        return _run(args)
+    except KeyboardInterrupt:
+        _interrupted()
+    return 130  # pragma: no cover - _interrupted does not return
 
 
 if __name__ == "__main__":  # pragma: no cover

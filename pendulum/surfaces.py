@@ -12,16 +12,29 @@ a sphere, ``z = 1 − sqrt(1 − x² − y²)``, which the ``exact`` model keeps
   ``p · ab`` with ``p = 1/2`` on the paraboloid and ``p = 3/8`` on the sphere
   (Airy's result).
 
-:func:`pendulum.studies.planar_frequencies` and
-:func:`pendulum.studies.precession_rates` measure the same quantities from
-simulations; ``tests/test_surfaces.py`` checks the one against the other.
+:func:`planar_frequencies` and :func:`precession_rates` measure the same
+quantities from simulations (also reachable as ``pendulum.studies.*``);
+``tests/test_surfaces.py`` checks the one against the other.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-__all__ = ["FREQUENCY_SHIFT", "PRECESSION", "planar_frequency_shift", "precession_rate"]
+from .params import check_finite
+from .simulation import simulate_many
+from .spectral import peaks
+
+__all__ = [
+    "FREQUENCY_SHIFT",
+    "PRECESSION",
+    "planar_frequency_shift",
+    "precession_rate",
+    "planar_frequencies",
+    "precession_rates",
+]
 
 #: ``c`` in ``1 − ω ≈ c a²`` for a planar swing, by model.
 FREQUENCY_SHIFT = {"reduced": 1 / 4, "exact": 1 / 16}
@@ -51,3 +64,105 @@ def precession_rate(a, b, model: str = "reduced"):
     (``"exact"`` at ``kappa = 0``).
     """
     return _coefficient(PRECESSION, model) * np.asarray(a, dtype=float) * np.asarray(b, float)
+
+
+# ------------------------------------------------------------ measurements
+def _first_bad(name: str, values: np.ndarray, bad: np.ndarray) -> ValueError:
+    i = int(np.flatnonzero(bad)[0])
+    return ValueError(f"{name}[{i}] = {float(values[i]):g}: {name} must be finite")
+
+
+def planar_frequencies(
+    amplitudes, model: str = "reduced", *, t_max: float = 2000.0, **kwargs
+) -> np.ndarray:
+    """Measured frequency of planar swings of amplitude ``a`` along ``y`` (``kappa = 0``).
+
+    Released from ``(0, a)`` at rest on a rigid support, the swing stays on
+    the ``y`` axis; its main line, by NAFF, is returned for each amplitude.
+    Compare with ``1 −`` :func:`planar_frequency_shift`.
+
+    Parameters
+    ----------
+    amplitudes : float or array_like
+        Non-zero amplitudes (a bob released at the bottom never swings; the
+        small-amplitude limit of the frequency is ``ω_y = 1``).
+    model : str
+        ``"reduced"`` (paraboloid) or ``"exact"`` (sphere at ``kappa = 0``).
+    t_max : float
+        Record length of each swing.
+    **kwargs
+        Passed to :func:`pendulum.simulate_many` (``backend``, ``tol`` ...).
+    """
+    amps = np.asarray(amplitudes, dtype=float).ravel()
+    if amps.size == 0:
+        raise ValueError("amplitudes must hold at least one amplitude; got none")
+    if not np.all(np.isfinite(amps)):
+        raise _first_bad("amplitudes", amps, ~np.isfinite(amps))
+    if np.any(amps == 0):
+        i = int(np.flatnonzero(amps == 0)[0])
+        raise ValueError(
+            f"amplitudes[{i}] = 0: a bob released at the bottom does not swing, so it has no "
+            "frequency to measure (the small-amplitude limit is 1, i.e. omega_y); "
+            "give non-zero amplitudes"
+        )
+    trajs = simulate_many(0.0, 0.0, amps, t_max=t_max, model=model, **kwargs)
+    return np.array([peaks(tr.y, tr.dt, n=1).frequency[0] for tr in trajs])
+
+
+def precession_rates(a, b, model: str = "reduced", *, t_max: float | None = None, **kwargs):
+    """Measured precession rate of a nearly elliptical swing, semi-axes ``a``, ``b``.
+
+    Released from ``(a, 0)`` with velocity ``(0, b)`` on a rigid support
+    (``kappa = 0``), the bob traces an ellipse of semi-axes about ``a`` and
+    ``b`` whose axes turn slowly (Airy's precession), in the sense of the
+    bob's rotation. In ``x + iy`` the motion is two counter-rotating circles,
+    at ``ω₊`` and ``−ω₋``; the ellipse turns at ``(ω₊ − ω₋)/2``, which is half
+    the spacing of the two lines of ``x(t)``. Returned (as a magnitude) for
+    each ``(a, b)`` pair; compare with :func:`precession_rate`.
+
+    A planar swing (``a = 0`` or ``b = 0``: a segment through the centre)
+    does not precess, by symmetry: its rate is 0 exactly.
+
+    Parameters
+    ----------
+    a, b : float or array_like
+        Semi-axes (broadcast), not both zero at any point.
+    model : str
+        ``"reduced"`` (particle on a paraboloid) or ``"exact"`` (spherical
+        pendulum at ``kappa = 0``).
+    t_max : float, optional
+        Record length; default 8 expected precession periods ``2π/(ab/2)``,
+        clipped to ``[2000, 50000]``.
+    **kwargs
+        Passed to :func:`pendulum.simulate_many` (``n``, ``backend`` ...).
+    """
+    a, b = (np.asarray(v, dtype=float).ravel() for v in np.broadcast_arrays(a, b))
+    if a.size == 0:
+        raise ValueError("a and b must hold at least one pair; got none")
+    for name, v in (("a", a), ("b", b)):
+        if not np.all(np.isfinite(v)):
+            raise _first_bad(name, v, ~np.isfinite(v))
+    rest = (a == 0) & (b == 0)
+    if np.any(rest):
+        i = int(np.flatnonzero(rest)[0])
+        raise ValueError(
+            f"a[{i}] = b[{i}] = 0: the bob rests at the bottom and traces no ellipse; "
+            "give a or b non-zero"
+        )
+    out = np.zeros(a.size)
+    swing = (a != 0) & (b != 0)  # the others are planar: no precession
+    if not np.any(swing):
+        return out
+    if t_max is None:
+        ab = np.min(0.5 * np.abs(a[swing] * b[swing]))
+        t_max = float(math.ceil(min(max(8 * 2 * math.pi / ab, 2000.0), 5e4)))
+    t_max = check_finite("t_max", t_max)
+    kwargs.setdefault("n", int(2 * t_max) + 1)
+    trajs = simulate_many(0.0, a[swing], 0.0, t_max=t_max, vy0=b[swing], model=model, **kwargs)
+    rates = []
+    for tr in trajs:
+        stride = max(1, int(round(1.0 / tr.dt)))
+        p = peaks(tr.x[::stride], tr.dt * stride, n=2)
+        rates.append(0.5 * abs(p.frequency[0] - p.frequency[1]))
+    out[swing] = rates
+    return out

@@ -1,14 +1,13 @@
 """Interactive explorers for the notebooks and the Voilà app (ipywidgets + matplotlib).
 
-Presentation only: every number shown comes from the package
-(:func:`pendulum.simulate`, :func:`pendulum.modulation`,
-:func:`pendulum.spectrum`, :class:`pendulum.Params`, and, where they import,
-:mod:`pendulum.multiscale` and :mod:`pendulum.slowflow`). Nothing here solves
-an equation of motion or evaluates a formula of the paper.
+Presentation only: every number shown is computed by the workflow layer,
+:mod:`pendulum.explorer` (which simulates, measures and asks the theories of
+:mod:`pendulum.theory`); colours and labels come from :mod:`pendulum.labels`.
+Nothing here solves an equation of motion or evaluates a formula of the paper.
 
 * :class:`Explorer` — the course's explorer: controls, a 2×2 figure
   (trajectory, spectrum, x(t) and y(t) with envelopes) and a readout of T
-  and ζ_x from numerics, the paper's formula and the slow flow.
+  and ζ_x from numerics, the paper's formulas and the slow flow.
 * :func:`normal_mode_widget` — a κ slider beside the small-oscillation
   frequencies (``eq:two omegas``) and the Lissajous figure they make.
 * :func:`validity_widget` — an α slider on a map of where the paper's
@@ -32,29 +31,31 @@ from __future__ import annotations
 
 import contextlib
 import html
-import importlib
-import inspect
 import math
 import os
-import struct
 import time
-import warnings
-import zlib
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.colors import LinearSegmentedColormap, PowerNorm, to_rgb
-from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter, MaxNLocator, NullLocator
 from matplotlib.transforms import blended_transform_factory
 
+from ._raster import LayeredFigure as _LayeredFigure
+from ._raster import new_figure as _new_figure
+from ._raster import png as _png
+from .explorer import (
+    EXPLORER_MODELS,
+    ExplorerResult,
+    compute,
+    normal_modes,
+    rod_slow_mode,
+    validity_errors,
+)
 from .labels import COMPONENT_COLORS, FIELD_SYMBOLS, SOURCE_COLORS, SOURCE_LABELS
-from .params import Params, check_positive
-from .records import Modulation, Trajectory
-from .simulation import DEFAULT_GAMMA, simulate
-from .spectral import modulation, peaks, spectrum
+from .params import Params
+from .simulation import DEFAULT_GAMMA
+from .spectral import spectrum
 
 try:
     import ipywidgets as _w
@@ -64,35 +65,7 @@ except Exception as exc:  # pragma: no cover - exercised without ipywidgets
     _w = None
     _WIDGETS_ERROR = f"{type(exc).__name__}: {exc}"
 
-__all__ = [
-    "Explorer",
-    "ExplorerResult",
-    "compute",
-    "readout_html",
-    "normal_mode_widget",
-    "validity_widget",
-    "theory_status",
-    "in_voila",
-    "EXPLORER_MODELS",
-    "WIDGET_TOL",
-    "MAX_T_SPAN",
-    "MIN_T_SPAN",
-]
-
-#: The models the explorer offers, in order of fidelity.
-EXPLORER_MODELS = ("linear", "reduced", "exact")
-#: Integrator tolerance per model: far below what a picture or NAFF's T needs, and
-#: loose enough to be fast. (heyoka's tolerance is absolute as well as relative, so
-#: small swings need a tight one to pass simulate's energy-drift check.)
-WIDGET_TOL = {"linear": 1e-12, "reduced": 1e-12, "exact": 1e-9, "rod": 1e-10}
-#: The time span is clipped to ``[MIN_T_SPAN, MAX_T_SPAN[model]]`` (units of
-#: 1/omega_y) to keep each update fast; the readout says when it was clipped. The
-#: exact model carries the rod's fast mode (about 1/sqrt(gamma kappa)), which
-#: makes its integration much slower at small kappa.
-MAX_T_SPAN = {"linear": 30000.0, "reduced": 30000.0, "exact": 8000.0}
-MIN_T_SPAN = 300.0
-#: Span unit used when no finite modulation period is predicted (κ = 0).
-FALLBACK_PERIOD = 1000.0
+__all__ = ["Explorer", "readout_html", "normal_mode_widget", "validity_widget", "in_voila"]
 
 # Style: legible on a projector.
 _FONT = 15
@@ -114,7 +87,6 @@ _DENSITY_CMAP = LinearSegmentedColormap.from_list(
 _DENSITY_BINS = 150
 _DENSITY_SAMPLES = 6000  # longer records are drawn as a density, shorter ones as a line
 
-_BEST_PREDICTION = ("slowflow", "multiscale")
 # Above this many samples (some 120 swings across ~450 pixels) x(t) is drawn as the
 # band between its envelopes: the same picture, far cheaper to rasterise.
 _BAND_SAMPLES = 3000
@@ -132,253 +104,6 @@ def _require_widgets():
 def in_voila() -> bool:
     """True inside a kernel started by Voilà (it sets ``VOILA_*`` variables)."""
     return any(k.startswith("VOILA_") for k in os.environ)
-
-
-# ----------------------------------------------------------------- theory
-def _theory_module(name: str):
-    """``pendulum.<name>`` if it imports, else the reason why not (a str)."""
-    try:
-        return importlib.import_module(f"pendulum.{name}")
-    except Exception as exc:  # missing module or a broken import
-        return f"{type(exc).__name__}: {exc}"
-
-
-def theory_status() -> dict[str, str]:
-    """Which analytical predictions are importable here.
-
-    Returns
-    -------
-    dict
-        ``{"multiscale": "available" | reason, "slowflow": ...}``.
-    """
-    out = {}
-    for name in ("multiscale", "slowflow"):
-        mod = _theory_module(name)
-        out[name] = "available" if not isinstance(mod, str) else mod
-    return out
-
-
-@dataclass
-class _Prediction:
-    """One analytical prediction and its status for the readout."""
-
-    source: str
-    record: Modulation | None = None
-    status: str = "ok"  # "ok", "not available", "outside validity", or a message
-
-
-def _predict(name: str, kappa: float, x0: float, y0: float) -> _Prediction:
-    mod = _theory_module(name)
-    if isinstance(mod, str) or not hasattr(mod, "predict"):
-        return _Prediction(name, status="not available")
-    no_root = getattr(mod, "NoPhysicalRoot", None)
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            rec = mod.predict(kappa, x0, y0)
-    except Exception as exc:
-        if no_root is not None and isinstance(exc, no_root):
-            return _Prediction(name, status="outside validity")
-        if isinstance(exc, ValueError):
-            return _Prediction(name, status=f"outside its domain ({exc})")
-        return _Prediction(name, status=f"failed ({type(exc).__name__}: {exc})")
-    return _Prediction(name, record=rec)
-
-
-def _overlay_xy(kappa: float, x0: float, y0: float, t: np.ndarray):
-    """The paper's formula ``eq:x & y final`` sampled at ``t``, or None."""
-    mod = _theory_module("multiscale")
-    if isinstance(mod, str) or not hasattr(mod, "trajectory"):
-        return None
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            out = mod.trajectory(kappa, x0, y0, t)
-    except Exception:
-        return None
-    if hasattr(out, "x") and hasattr(out, "y"):
-        x, y = out.x, out.y
-    else:
-        x, y = out[0], out[1]
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    if x.shape != t.shape or y.shape != t.shape or not np.all(np.isfinite(x + y)):
-        return None
-    return x, y
-
-
-def _simulate_supports_damping() -> bool:
-    return "damping" in inspect.signature(simulate).parameters
-
-
-def _params(kappa: float, length: float) -> Params | None:
-    """The apparatus for the seconds conversion; None where Params refuses κ."""
-    try:
-        return Params.from_dimensionless(kappa, l=length)
-    except ValueError:
-        return None
-
-
-def _reference_period(predictions: dict[str, _Prediction], params: Params | None):
-    """The unit of the time span: the best available predicted T, and its name.
-
-    Slow flow, else the paper's formula, else the Lissajous precession of the
-    linear normal modes ``π / (ω_y − ω_x)`` (:class:`Params`), else
-    :data:`FALLBACK_PERIOD`.
-    """
-    for name in _BEST_PREDICTION:
-        p = predictions.get(name)
-        rec = p.record if p is not None else None
-        if rec is not None and rec.period is not None and math.isfinite(rec.period):
-            return float(rec.period), _LABEL[name]
-    if params is not None:
-        return math.pi / (1.0 - params.omega_x / params.omega_y), "linear normal modes"
-    return FALLBACK_PERIOD, f"no modulation predicted: a unit of {FALLBACK_PERIOD:g}"
-
-
-# ----------------------------------------------------------------- result
-@dataclass
-class ExplorerResult:
-    """Everything one explorer update computed (through the package) and shows.
-
-    Attributes
-    ----------
-    inputs : dict
-        The control values it ran with, plus ``x0``, ``y0``.
-    trajectory : Trajectory or None
-        The simulated motion (None when the setting was invalid).
-    numerics : Modulation or None
-        :func:`pendulum.modulation` of the trajectory.
-    predictions : dict of str to _Prediction
-        ``"multiscale"`` and ``"slowflow"``, each with its record or status.
-    t_span, t_reference : float
-        The simulated time and the period it is measured in.
-    reference : str
-        Which prediction ``t_reference`` came from.
-    params : Params or None
-        Apparatus for the seconds conversion (None for κ = 0).
-    error : str or None
-        Why the setting could not be run (shown in the widget).
-    notes : list of str
-        Non-fatal remarks (clipped span, warnings from the analysis...).
-    timings : dict
-        Seconds spent in each stage.
-    """
-
-    inputs: dict[str, Any]
-    trajectory: Trajectory | None = None
-    numerics: Modulation | None = None
-    predictions: dict[str, _Prediction] = field(default_factory=dict)
-    t_span: float | None = None
-    t_reference: float | None = None
-    reference: str = ""
-    params: Params | None = None
-    error: str | None = None
-    notes: list[str] = field(default_factory=list)
-    timings: dict[str, float] = field(default_factory=dict)
-
-    def seconds(self, t: float | None) -> float | None:
-        """Dimensionless time in seconds, or None."""
-        if t is None or self.params is None:
-            return None
-        return float(self.params.seconds(t))
-
-    def values(self) -> dict[str, Any]:
-        """The numbers of the readout, by name (for tests and scripts)."""
-        out: dict[str, Any] = {
-            "x0": self.inputs["x0"],
-            "y0": self.inputs["y0"],
-            "t_span": self.t_span,
-            "error": self.error,
-        }
-        recs = {"numerics": self.numerics}
-        recs.update({k: p.record for k, p in self.predictions.items()})
-        for src, rec in recs.items():
-            for name, attr in (
-                ("T", "period"),
-                ("zeta_x", "zeta_x"),
-                ("sigma_x", "sigma_x"),
-                ("sigma_y", "sigma_y"),
-                ("delta_sigma", "delta_sigma"),
-            ):
-                out[f"{name}_{src}"] = None if rec is None else getattr(rec, attr)
-            out[f"T_{src}_s"] = self.seconds(out[f"T_{src}"])
-        for src, p in self.predictions.items():
-            out[f"status_{src}"] = p.status
-        return out
-
-
-def compute(
-    kappa: float,
-    x0: float,
-    y0: float,
-    model: str = "reduced",
-    periods: float = 4.0,
-    damping: float = 0.0,
-    length: float = 1.0,
-    backend: str = "auto",
-    tol: float | None = None,
-    overlays: bool = True,
-) -> ExplorerResult:
-    """Run one explorer setting through the package; never raises.
-
-    Parameters are those of the controls (see :class:`Explorer`). Invalid
-    input ends up in ``result.error`` with the package's own message.
-    """
-    inputs = dict(
-        kappa=kappa, x0=x0, y0=y0, model=model, periods=periods, damping=damping, length=length
-    )
-    res = ExplorerResult(inputs=inputs)
-    tick = time.perf_counter()
-    try:
-        periods = check_positive("periods", periods)
-        length = check_positive("length", length)
-        res.params = _params(kappa, length)
-        res.predictions = {name: _predict(name, kappa, x0, y0) for name in _BEST_PREDICTION}
-        res.timings["theory"] = time.perf_counter() - tick
-
-        ref, src = _reference_period(res.predictions, res.params)
-        res.t_reference, res.reference = ref, src
-        span = float(periods) * ref
-        t_cap = MAX_T_SPAN.get(model, min(MAX_T_SPAN.values()))
-        if span > t_cap:
-            res.notes.append(
-                f"time span clipped to t = {t_cap:g} ({t_cap / ref:.3g} T) to keep updates fast"
-            )
-        elif span < MIN_T_SPAN:
-            res.notes.append(f"time span raised to t = {MIN_T_SPAN:g} for the spectral analysis")
-        res.t_span = span = min(max(span, MIN_T_SPAN), t_cap)
-
-        tol = WIDGET_TOL.get(model, 1e-12) if tol is None else tol
-        kw: dict[str, Any] = dict(model=model, backend=backend, tol=tol)
-        if damping:
-            if not _simulate_supports_damping():
-                raise ValueError(
-                    "damping is not supported by this version of pendulum.simulate; set it to 0"
-                )
-            kw["damping"] = damping
-        if model not in EXPLORER_MODELS:
-            raise ValueError(f"model must be one of {EXPLORER_MODELS}; got {model!r}")
-        t0 = time.perf_counter()
-        res.trajectory = traj = simulate(kappa, x0, y0, span, **kw)
-        res.timings["simulate"] = time.perf_counter() - t0
-
-        t0 = time.perf_counter()
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always")
-            res.numerics = modulation(traj)
-        for wrn in caught:
-            res.notes.append(str(wrn.message))
-        res.timings["modulation"] = time.perf_counter() - t0
-        if damping:
-            res.notes.append(
-                "with damping the predictions (for the conservative equations) are shown "
-                "for reference only"
-            )
-    except Exception as exc:  # shown in the widget; never a traceback
-        res.error = str(exc) if isinstance(exc, ValueError) else f"{type(exc).__name__}: {exc}"
-    res.timings["compute"] = time.perf_counter() - tick
-    res.inputs["overlays"] = overlays
-    return res
 
 
 # --------------------------------------------------------------- drawing
@@ -449,41 +174,6 @@ def _fmt(v, digits=4, signed=False) -> str:
     return s.replace("-", "−")
 
 
-def _new_figure(figsize, dpi):
-    fig = Figure(figsize=figsize, dpi=dpi)
-    FigureCanvasAgg(fig)
-    return fig
-
-
-def _png_chunk(kind: bytes, data: bytes) -> bytes:
-    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
-
-
-def _encode_png(canvas) -> bytes:
-    """The canvas as an 8-bit RGB PNG: no row filters, fastest deflate.
-
-    About twice as fast as Pillow's encoder at its fastest setting, and no
-    larger for figures like these (mostly white, flat colours).
-    """
-    rgb = np.asarray(canvas.buffer_rgba())[..., :3]
-    h, w, _ = rgb.shape
-    rows = np.zeros((h, 3 * w + 1), dtype=np.uint8)  # a leading 0 per row: filter "None"
-    rows[:, 1:] = rgb.reshape(h, 3 * w)
-    header = struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)  # 8 bits, truecolour RGB
-    return (
-        b"\x89PNG\r\n\x1a\n"
-        + _png_chunk(b"IHDR", header)
-        + _png_chunk(b"IDAT", zlib.compress(rows.tobytes(), 1))
-        + _png_chunk(b"IEND", b"")
-    )
-
-
-def _png(fig) -> bytes:
-    """Draw ``fig`` and encode it as PNG."""
-    fig.canvas.draw()
-    return _encode_png(fig.canvas)
-
-
 def _slider(cls, name, value, lo, hi, step, desc, fmt=None, width="330px"):
     kw = dict(
         value=value,
@@ -500,59 +190,6 @@ def _slider(cls, name, value, lo, hi, step, desc, fmt=None, width="330px"):
     s = cls(**kw)
     s.add_class(f"pendulum-{name}")
     return s
-
-
-class _LayeredFigure:
-    """Fast redraws of a figure whose panels change limits rarely.
-
-    Each panel (an Axes and the figure region holding it, its labels and its
-    legend) is drawn once without its dynamic artists and kept as a bitmap;
-    it is redrawn only when its ``key()`` changes. On every render the cached
-    panels are pasted back and the dynamic artists drawn over them. The
-    result is pixel-identical to a full draw as long as the regions hold
-    their panels (the layout is fixed) and dynamic artists lie on top.
-    """
-
-    def __init__(self, fig, panels, dynamic):
-        self.fig = fig
-        self.panels = [
-            {"ax": ax, "frac": frac, "key": key, "cached": None, "region": None}
-            for ax, frac, key in panels
-        ]
-        self.dynamic = dynamic
-        self.redraws = 0
-
-    def _bbox(self, frac):
-        from matplotlib.transforms import Bbox
-
-        w, h = self.fig.canvas.get_width_height()
-        x0, y0, x1, y1 = frac
-        return Bbox.from_extents(x0 * w, y0 * h, x1 * w, y1 * h)
-
-    def render(self) -> bytes:
-        canvas = self.fig.canvas
-        r = canvas.get_renderer()
-        r.clear()
-        self.fig.patch.draw(r)
-        shown = [a for a in self.dynamic if a.get_visible()]
-        for p in self.panels:
-            key = (canvas.get_width_height(), p["key"]())
-            if key == p["cached"]:
-                canvas.restore_region(p["region"])
-                continue
-            for a in shown:
-                a.set_visible(False)
-            try:
-                p["ax"].draw(r)
-            finally:
-                for a in shown:
-                    a.set_visible(True)
-            p["region"] = canvas.copy_from_bbox(self._bbox(p["frac"]))
-            p["cached"] = key
-            self.redraws += 1
-        for a in shown:
-            a.draw(r)
-        return _encode_png(canvas)
 
 
 class Explorer:
@@ -614,28 +251,26 @@ class Explorer:
         dpi: int = 80,
     ):
         _require_widgets()
-        if x0 is not None or y0 is not None:
-            x0 = alpha if x0 is None else x0
-            y0 = ratio * x0 if y0 is None else y0
-            alpha, ratio = x0, (y0 / x0 if x0 else 0.0)
         self.backend = backend
         self._hold_depth = 0
+        self._programmatic = False
+        self._release: tuple[float, float] | None = None  # a release the sliders cannot show
+        self.range_notes: list[str] = []
         self.update_count = 0
         self.last_update_seconds: float | None = None
-        self.damping_supported = _simulate_supports_damping()
 
         c = {}
-        c["kappa"] = _slider(_w.FloatSlider, "kappa", kappa, 0.0, 0.1, 0.001, "κ", ".3f")
-        c["alpha"] = _slider(_w.FloatSlider, "alpha", alpha, 0.0, 0.5, 0.005, "α = x₀", ".3f")
-        c["ratio"] = _slider(_w.FloatSlider, "ratio", ratio, 0.0, 4.0, 0.1, "y₀ / x₀", ".2f")
-        c["periods"] = _slider(_w.FloatSlider, "periods", periods, 1.0, 10.0, 0.5, "span (× T)")
+        c["kappa"] = _slider(_w.FloatSlider, "kappa", 0.01, 0.0, 0.1, 0.001, "κ", ".3f")
+        c["alpha"] = _slider(_w.FloatSlider, "alpha", 0.03, -0.5, 0.5, 0.005, "α = x₀", ".3f")
+        c["ratio"] = _slider(_w.FloatSlider, "ratio", 2.0, -4.0, 4.0, 0.1, "y₀ / x₀", ".2f")
+        c["periods"] = _slider(_w.FloatSlider, "periods", 4.0, 1.0, 10.0, 0.5, "span (× T)")
         c["damping"] = _slider(
-            _w.FloatSlider, "damping", damping, 0.0, 0.002, 0.00005, "damping β", ".5f"
+            _w.FloatSlider, "damping", 0.0, 0.0, 0.002, 0.00005, "damping β", ".5f"
         )
-        c["length"] = _slider(_w.FloatSlider, "length", length, 0.1, 3.0, 0.05, "string l (m)")
+        c["length"] = _slider(_w.FloatSlider, "length", 1.0, 0.1, 3.0, 0.05, "string l (m)")
         c["model"] = _w.ToggleButtons(
             options=list(EXPLORER_MODELS),
-            value=model,
+            value="reduced",
             description="model",
             style={"description_width": "60px", "button_width": "90px"},
             tooltips=[
@@ -647,9 +282,15 @@ class Explorer:
         c["overlays"] = _w.Checkbox(value=True, description="analytical overlays", indent=False)
         for name in ("model", "overlays"):
             c[name].add_class(f"pendulum-{name}")
-        if not self.damping_supported:
-            c["damping"].description = "damping (n/a)"
         self.controls = c
+        start = dict(
+            kappa=kappa, alpha=alpha, ratio=ratio, model=model, periods=periods, damping=damping
+        )
+        start["length"] = length
+        if x0 is not None or y0 is not None:
+            start["x0"] = alpha if x0 is None else x0
+            start["y0"] = ratio * start["x0"] if y0 is None else y0
+        self._apply(start)
 
         self.image = _w.Image(format="png", layout=_w.Layout(width="100%", max_width="1040px"))
         self.image.add_class("pendulum-figure")
@@ -691,28 +332,26 @@ class Explorer:
 
     @property
     def release_point(self) -> tuple[float, float]:
-        """``(x0, y0)`` from the α and ratio controls."""
+        """``(x0, y0)``: from the α and ratio controls, or as set with ``x0``/``y0``.
+
+        A release the two sliders cannot show (on the ``y`` axis, ``x0 = 0``,
+        or with ``y0/x0`` beyond the ratio slider) is kept as given until α or
+        the ratio is moved; the readout says so.
+        """
+        if self._release is not None:
+            return self._release
         a = float(self.controls["alpha"].value)
         return a, float(self.controls["ratio"].value) * a
 
     def set(self, **values) -> None:
         """Set several controls with a single update, e.g. ``set(kappa=0.02, model="exact")``.
 
-        ``x0``/``y0`` are accepted and converted to α and the ratio. Values
-        are clipped to each slider's range by ipywidgets.
+        ``x0``/``y0`` give the release point directly (any point: on an axis,
+        or with negative coordinates). A value outside a slider's range
+        extends the slider to reach it and is reported in the readout, never
+        clipped silently.
         """
-        if "x0" in values or "y0" in values:
-            x0 = values.pop("x0", self.release_point[0])
-            y0 = values.pop("y0", self.release_point[1])
-            values["alpha"], values["ratio"] = x0, (y0 / x0 if x0 else 0.0)
-        unknown = set(values) - set(self.controls)
-        if unknown:
-            raise ValueError(
-                f"unknown control(s) {sorted(unknown)}; valid: {sorted(self.controls)}"
-            )
-        with self.hold():
-            for k, v in values.items():
-                self.controls[k].value = v
+        self._apply(values)
         self._safe_update()
 
     @contextlib.contextmanager
@@ -723,6 +362,58 @@ class Explorer:
             yield self
         finally:
             self._hold_depth -= 1
+
+    def _apply(self, values: dict) -> None:
+        values = dict(values)
+        self.range_notes = []
+        unknown = set(values) - set(self.controls) - {"x0", "y0"}
+        if unknown:
+            raise ValueError(
+                f"unknown control(s) {sorted(unknown)}; valid: {sorted(self.controls)}, x0, y0"
+            )
+        release = None
+        if "x0" in values or "y0" in values:
+            old = self.release_point
+            x0 = float(values.pop("x0", old[0]))
+            y0 = float(values.pop("y0", old[1]))
+            r = self.controls["ratio"]
+            if x0 != 0 and r.min <= y0 / x0 <= r.max:
+                values["alpha"], values["ratio"] = x0, y0 / x0
+            else:  # the sliders cannot show it: keep it as given
+                release = (x0, y0)
+                values["alpha"] = x0
+        self._programmatic = True
+        try:
+            with self.hold():
+                for k, v in values.items():
+                    self._set_control(k, v)
+        finally:
+            self._programmatic = False
+        self._release = release
+        if release is not None:
+            self.range_notes.append(
+                f"release (x₀, y₀) = ({release[0]:g}, {release[1]:g}) is set directly: the "
+                "y₀ / x₀ slider cannot show it; moving α or y₀ / x₀ returns to the sliders"
+            )
+
+    def _set_control(self, name: str, value) -> None:
+        w = self.controls[name]
+        if isinstance(w, _w.FloatSlider):
+            v = float(value)
+            if not math.isfinite(v):
+                raise ValueError(f"{name} must be finite; got {v:g}")
+            if v < w.min or v > w.max:
+                self.range_notes.append(
+                    f"{w.description} = {v:g} is outside the slider's range "
+                    f"[{w.min:g}, {w.max:g}]; the slider now reaches it"
+                )
+                if v < w.min:
+                    w.min = v
+                else:
+                    w.max = v
+            w.value = v
+        else:
+            w.value = value
 
     def update(self) -> ExplorerResult:
         """Recompute (through the package) and redraw in place. Never raises."""
@@ -784,6 +475,10 @@ class Explorer:
         return self._layers.render()
 
     def _on_change(self, change):
+        if not self._programmatic:
+            if change.get("owner") in (self.controls["alpha"], self.controls["ratio"]):
+                self._release = None  # the user moved a release slider: back to the sliders
+            self.range_notes.clear()
         if not self._hold_depth:
             self._safe_update()
 
@@ -945,7 +640,7 @@ class Explorer:
         tr, num = res.trajectory, res.numerics
         inp = res.inputs
         show = inp["overlays"]
-        ov = _overlay_xy(inp["kappa"], inp["x0"], inp["y0"], tr.t) if show else None
+        ov = res.overlay if show else None
         ms = res.predictions.get("multiscale")
         sf = res.predictions.get("slowflow")
 
@@ -1060,11 +755,12 @@ class Explorer:
         name = {"linear": "linear", "reduced": "reduced (paper)", "exact": "exact"}[inp["model"]]
         extra = f", damping β = {inp['damping']:g}" if inp["damping"] else ""
         secs = res.seconds(unit)
+        # a dimensionless T is never set equal to seconds: "T = 703.8 (224.7 s at l = 1 m)"
         self.suptitle.set_text(
             f"{name} model, κ = {inp['kappa']:g}, x₀ = {inp['x0']:.4g}, "
             f"y₀ = {inp['y0']:.4g}{extra}   ·   T = {unit:.4g}"
-            + (f" = {secs:.4g} s at l = {inp['length']:g} m" if secs else "")
-            + f" ({res.reference})"
+            + (f" ({secs:.4g} s at l = {inp['length']:g} m)" if secs else "")
+            + f", from {res.reference}"
         )
 
     def _message_html(self, res: ExplorerResult) -> str:
@@ -1087,7 +783,12 @@ class Explorer:
         return "".join(parts)
 
     def _readout_html(self, res: ExplorerResult) -> str:
-        return readout_html(res)
+        notes = "".join(
+            f"<div class='pendulum-range-note' style='font-size:14px;color:#8a5a00'>"
+            f"{html.escape(n)}</div>"
+            for n in dict.fromkeys(self.range_notes)
+        )
+        return readout_html(res) + notes
 
 
 def readout_html(res: ExplorerResult) -> str:
@@ -1118,7 +819,7 @@ def readout_html(res: ExplorerResult) -> str:
 
     rows = [
         ("T (modulation period, 1/ω_y)", "T", False),
-        ("T in seconds", "T_s", False),
+        (f"T in seconds (l = {res.inputs['length']:g} m)", "T_s", False),
         ("ζ_x (modulation depth)", "zeta_x", True),
         ("σ_x", "sigma_x", False),
         ("σ_y", "sigma_y", False),
@@ -1187,22 +888,11 @@ def normal_mode_widget(kappa: float = 0.05, gamma: float = DEFAULT_GAMMA, dpi: i
     """
     _require_widgets()
     kappas = np.linspace(0.005, 0.2, 40)
-    amp = 0.01  # small, yet large enough for simulate's energy-drift check
-    cache: dict[float, float] = {}
-
-    def measured(k):
-        """The slow mode of the 3-DOF rod model, by NAFF on a short small swing."""
-        k = round(float(k), 6)
-        if k not in cache:
-            tr = simulate(k, amp, 0.0, 300.0, model="rod", gamma=gamma, tol=1e-12)
-            cache[k] = float(peaks(tr.x, tr.dt, 1).frequency[0])
-        return cache[k]
-
     first_order = np.array([Params.from_dimensionless(k, gamma).omega_x for k in kappas])
     first_order /= Params.from_dimensionless(0.5, gamma).omega_y
     # a few measured points (small kappa makes the rod's fast mode stiff to integrate)
     k_meas = np.linspace(0.02, 0.2, 7)
-    meas = np.array([measured(k) for k in k_meas])
+    meas = np.array([rod_slow_mode(k, gamma=gamma) for k in k_meas])
 
     fig = _new_figure((12.0, 5.2), dpi)
     fig.subplots_adjust(left=0.08, right=0.98, bottom=0.14, top=0.88, wspace=0.28)
@@ -1239,33 +929,29 @@ def normal_mode_widget(kappa: float = 0.05, gamma: float = DEFAULT_GAMMA, dpi: i
     def update(change=None):
         k = float(slider.value)
         try:
-            p = Params.from_dimensionless(k, gamma)
-            wx = p.omega_x / p.omega_y
-            t_prec = math.pi / (1 - wx)
-            n = int(min(max(20 * t_prec, 400), 40000))  # smooth curves at any κ
-            tr = simulate(k, amp, amp, t_prec, n=n, model="linear", tol=WIDGET_TOL["linear"])
-            w_meas = measured(k)
+            nm = normal_modes(k, gamma=gamma)
+            tr, amp = nm.lissajous, nm.lissajous.x0
             liss.set_data(tr.x / amp, tr.y / amp)
-            cur.set_data([k], [wx])
-            cur_meas.set_data([k], [w_meas])
+            cur.set_data([k], [nm.omega_x])
+            cur_meas.set_data([k], [nm.omega_x_measured])
             vline.set_xdata([k, k])
-            title_l.set_text(f"linear model, t = 0 … π/(ω_y − ω_x) = {t_prec:.4g}")
+            title_l.set_text(f"linear model, t = 0 … π/(ω_y − ω_x) = {nm.t_precession:.4g}")
             image.value = _png(fig)
             box.values = dict(
                 kappa=k,
-                omega_x=wx,
-                omega_x_measured=w_meas,
-                omega_X=p.omega_X / p.omega_y,
-                T_precession=t_prec,
-                T_precession_s=float(p.seconds(t_prec)),
+                omega_x=nm.omega_x,
+                omega_x_measured=nm.omega_x_measured,
+                omega_X=nm.omega_X,
+                T_precession=nm.t_precession,
+                T_precession_s=nm.t_precession_s,
             )
             readout.value = (
                 "<div style='font-size:16px'>"
-                f"ω_x/ω_y = √(1 − κ) = {wx:.5f} (first order); rod model measured: "
-                f"{w_meas:.5f}<br>rod's own ω_X/ω_y = 1/√κ = {p.omega_X / p.omega_y:.4g} "
+                f"ω_x/ω_y = √(1 − κ) = {nm.omega_x:.5f} (first order); rod model measured: "
+                f"{nm.omega_x_measured:.5f}<br>rod's own ω_X/ω_y = 1/√κ = {nm.omega_X:.4g} "
                 f"(the fast mode, γ = {gamma:g})<br>Lissajous precession: the figure returns "
-                f"mirrored after π/(ω_y − ω_x) = {t_prec:.4g} = {p.seconds(t_prec):.4g} s "
-                "for l = 1 m</div>"
+                f"mirrored after π/(ω_y − ω_x) = {nm.t_precession:.4g} "
+                f"({nm.t_precession_s:.4g} s for l = 1 m)</div>"
             )
             message.value = ""
         except Exception as exc:  # never a traceback
@@ -1327,29 +1013,13 @@ def validity_widget(
         raise ValueError(f"quantity must be one of {tuple(_QUANTITY_LABEL)}; got {quantity!r}")
     kappas = np.linspace(0.01, 0.1, 8) if kappas is None else np.asarray(kappas, float)
     alphas = np.linspace(0.01, 0.06, 6) if alphas is None else np.asarray(alphas, float)
-    status = theory_status()
-    theories = tuple(src for src in ("multiscale", "slowflow") if status[src] == "available")
     q = _QUANTITY_LABEL[quantity]
 
-    def sweep(k_arr, a_arr):
-        from . import studies
-
-        return studies.sweep(
-            k_arr, a_arr, ratio * np.asarray(a_arr), theories=theories, n_periods=n_periods
-        )
-
-    def errors(tab, shape):
-        out = {}
-        for src in ("multiscale", "slowflow"):
-            if src in theories:
-                out[src] = np.abs(tab.relative_error(quantity, src)).reshape(shape)
-            else:
-                out[src] = np.full(shape, np.nan)
-        return out
+    def errors(k_arr, a_arr):
+        return validity_errors(k_arr, a_arr, ratio=ratio, quantity=quantity, n_periods=n_periods)
 
     K, Al = np.meshgrid(kappas, alphas)
-    table = sweep(K.ravel(), Al.ravel())
-    grid = errors(table, K.shape)
+    grid, table = errors(K, Al)
     fine_k = np.linspace(kappas[0], kappas[-1], 10)
     cache: dict[float, dict[str, np.ndarray]] = {}
 
@@ -1416,7 +1086,7 @@ def validity_widget(
         a = round(float(slider.value), 6)
         try:
             if a not in cache:
-                cache[a] = errors(sweep(fine_k, np.full_like(fine_k, a)), fine_k.shape)
+                cache[a] = errors(fine_k, np.full_like(fine_k, a))[0]
             e = cache[a]
             cut.set_ydata([a, a])
             cut2.set_ydata([a, a])
@@ -1427,9 +1097,6 @@ def validity_widget(
             box.values = dict(alpha=a, kappa=fine_k, **{f"error_{k}": v for k, v in e.items()})
             lines = []
             for src in ("multiscale", "slowflow"):
-                if src not in theories:
-                    lines.append(f"{_LABEL[src]}: not available")
-                    continue
                 good = fine_k[np.isfinite(e[src]) & (e[src] < 0.01)]
                 gaps = int(np.sum(~np.isfinite(e[src])))
                 txt = (

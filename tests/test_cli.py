@@ -1,5 +1,7 @@
 """The command line: summary output, files, one-line errors with exit code 2."""
 
+import math
+import re
 import subprocess
 import sys
 
@@ -21,7 +23,11 @@ def test_simulate_prints_numerics_beside_predictions(capsys):
     expected = pendulum.modulation(pendulum.simulate(0.01, 0.04, 0.08, 3000.0)).period
     row = [line for line in out.splitlines() if line.startswith("T ")][0]
     assert float(row.split()[1]) == pytest.approx(expected, rel=1e-5)
-    assert "s  (l = 1 m)" in out
+    # a dimensionless T is never written equal to seconds: "T = 703.8 (224.7 s at l = 1 m)"
+    m = re.search(r"^T \[numerics\] = (\S+) \((\S+) s at l = 1 m\)$", out, re.MULTILINE)
+    assert m, out
+    assert float(m.group(1)) == pytest.approx(expected, rel=1e-5)
+    assert float(m.group(2)) == pytest.approx(expected * math.sqrt(1.0 / 9.81), rel=1e-3)
 
 
 def test_simulate_writes_csv_and_plot(tmp_path, capsys):

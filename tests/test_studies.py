@@ -13,7 +13,13 @@ from conftest import requires_heyoka
 
 import pendulum
 from pendulum import studies
-from pendulum.records import Modulation
+from pendulum.records import MODULATION_FIELDS, Modulation
+
+
+def _modulation(**fields):
+    """A Modulation built by keyword, the fields not given None."""
+    blank = dict.fromkeys(MODULATION_FIELDS)
+    return Modulation(**{**blank, **fields})
 
 
 def _independent(kappa, x0, y0, t_max):
@@ -78,7 +84,7 @@ def test_record_is_rerun_when_prediction_is_too_short():
     # A theory that predicts a modulation ten times too fast: the first record is far
     # too short, and the sweep must notice from the measured period and re-run.
     def hasty(kappa, x0, y0):
-        return Modulation(None, None, None, None, None, None, None, 20.0, source="hasty")
+        return _modulation(period=20.0, source="hasty")
 
     table = studies.sweep([0.01], 0.03, 0.06, theories=[hasty], n_periods=6, t_min=200)
     got = table.records["numerics"][0]
@@ -92,13 +98,58 @@ def test_theory_without_answer_is_recorded_as_missing():
     def picky(kappa, x0, y0):
         if kappa < 0.05:
             raise ValueError("no root here")
-        return Modulation(0.9, 1.1, 1.0, 0.9, 0.05, -0.01, 0.01, math.pi / 0.05, "picky")
+        return Modulation(
+            sigma_x=0.9,
+            sigma_x_side=1.1,
+            sigma_y=1.0,
+            sigma_y_side=0.9,
+            delta_sigma=0.05,
+            zeta_x=-0.01,
+            zeta_y=0.01,
+            period=math.pi / 0.05,
+            source="picky",
+        )
 
     table = studies.sweep([0.03, 0.08], 0.01, 0.02, theories=[picky], n_periods=4, t_cap=3000)
     assert table.records["picky"][0] is None
     assert "no root here" in table.notes["picky"][0]
     assert np.isnan(table.get("delta_sigma", "picky")[0])
     assert table.get("delta_sigma", "picky")[1] == 0.05
+
+
+def test_two_theory_callables_give_two_columns():
+    # multiscale.predict and slowflow.predict share a __name__: both must be kept
+    from pendulum import multiscale, slowflow
+
+    table = studies.sweep(
+        [0.05], 0.03, 0.06, theories=(multiscale.predict, slowflow.predict), n_periods=4
+    )
+    assert table.sources == ("numerics", "multiscale", "slowflow")
+    assert table.get("period", "multiscale")[0] == multiscale.predict(0.05, 0.03, 0.06).period
+    assert table.get("period", "slowflow")[0] == slowflow.predict(0.05, 0.03, 0.06).period
+
+
+def test_two_theories_with_one_name_are_refused():
+    def predict(kappa, x0, y0):
+        return _modulation(period=100.0, source="mine")
+
+    other = lambda kappa, x0, y0: _modulation(period=200.0, source="other")  # noqa: E731
+    other.__name__ = "predict"
+    with pytest.raises(ValueError, match="distinct names"):
+        studies.sweep([0.05], 0.03, 0.06, theories=(predict, other))
+
+
+def test_a_record_too_short_for_its_period_is_noted():
+    # t_cap = 100 holds well under one modulation period (T is about 130 at κ = 0.05)
+    table = studies.sweep([0.05], 0.03, 0.06, theories=(), t_min=100, t_cap=100)
+    m = table.records["numerics"][0]
+    assert table.t_max[0] == 100
+    note = table.notes["numerics"][0]
+    assert note is not None and "record too short" in note and "t_cap" in note
+    # a long enough record carries no note
+    ok = studies.sweep([0.05], 0.03, 0.06, theories=(), n_periods=4)
+    assert ok.notes["numerics"] == (None,)
+    assert m.period is None or m.period > 0
 
 
 def test_kappa_zero_has_no_modulation():
@@ -238,17 +289,20 @@ def test_precession_rates_airy():
 
 # ----------------------------------------------------------- analytic paths
 def test_analytical_path_is_the_theory_sampled():
-    from pendulum import multiscale
+    from pendulum import theory
 
     t = np.linspace(0, 500, 1001)
     path = studies.analytical_path(0.01, 0.04, 0.08, t)
-    x, y = multiscale.trajectory(0.01, 0.04, 0.08, t)
-    np.testing.assert_array_equal(path.x, x)
-    np.testing.assert_array_equal(path.y, y)
+    direct = theory.get("multiscale").trajectory(0.01, 0.04, 0.08, t)
+    np.testing.assert_array_equal(path.x, direct.x)
+    np.testing.assert_array_equal(path.y, direct.y)
+    assert isinstance(path, pendulum.Trajectory)
     assert path.model == "multiscale" and path.t_max == 500 and path.dt == 0.5
+    # it starts at the release point, at rest
+    assert (path.x[0], path.y[0]) == pytest.approx((0.04, 0.08))
     part = path.window(100, 200)
     assert part.t[0] >= 100 and part.t[-1] <= 200 and len(part.x) == len(part.t)
-    with pytest.raises(ValueError, match="theory"):
+    with pytest.raises(ValueError, match="theor"):
         studies.analytical_path(0.01, 0.04, 0.08, t, theory="guess")
 
 

@@ -17,7 +17,8 @@ ipywidgets = pytest.importorskip("ipywidgets")
 
 import pendulum  # noqa: E402
 from pendulum import widgets  # noqa: E402
-from pendulum.widgets import Explorer, compute  # noqa: E402
+from pendulum.explorer import compute  # noqa: E402
+from pendulum.widgets import Explorer  # noqa: E402
 
 PNG = b"\x89PNG\r\n\x1a\n"
 #: Short modulation periods (T ≈ 130-250) keep every update quick, on either backend.
@@ -27,10 +28,6 @@ FAST = dict(kappa=0.03, alpha=0.03, ratio=2.0, periods=3.0)
 @pytest.fixture
 def ex():
     return Explorer(**FAST)
-
-
-def _theory(name):
-    return widgets.theory_status()[name] == "available"
 
 
 def _ydata(line):
@@ -124,7 +121,6 @@ def test_raising_kappa_shortens_T_as_the_package_predicts(ex):
         assert not np.array_equal(_band(ex.lines["x_band"]), x_before)
 
 
-@pytest.mark.skipif(not _theory("multiscale"), reason="pendulum.multiscale not available")
 def test_readout_shows_the_papers_formula_and_seconds():
     from pendulum import multiscale
 
@@ -137,9 +133,22 @@ def test_readout_shows_the_papers_formula_and_seconds():
     assert v["T_multiscale_s"] == pytest.approx(p.seconds(pred.period))
     assert v["T_numerics_s"] == pytest.approx(p.seconds(v["T_numerics"]))
     assert f"{pred.period:.4g}" in ex.readout.value
+    # a dimensionless T is never written equal to seconds: "T = 703.8 (224.7 s at l = 2 m)"
+    title = ex.suptitle.get_text()
+    T = ex.result.t_reference
+    assert f"T = {T:.4g} ({p.seconds(T):.4g} s at l = 2 m)" in title
+    assert f"= {p.seconds(T):.4g} s" not in title
 
 
-@pytest.mark.skipif(not _theory("slowflow"), reason="pendulum.slowflow not available")
+def test_seconds_are_shown_on_a_rigid_support():
+    # Params refuses kappa = 0, but the time unit sqrt(l/g) does not need kappa
+    ex = Explorer(kappa=0.0, alpha=0.03, ratio=2.0, periods=1.0, length=1.0)
+    assert ex.result.error is None
+    t = ex.result.t_span
+    assert ex.result.seconds(t) == pytest.approx(t * math.sqrt(1.0 / 9.81))
+    assert f"({ex.result.seconds(t):.4g} s)" in ex.readout.value.replace("−", "-")
+
+
 def test_readout_shows_the_slow_flow(ex):
     from pendulum import slowflow
 
@@ -158,9 +167,10 @@ def test_string_length_changes_seconds_only(ex):
 def test_time_span_is_in_units_of_the_predicted_period(ex):
     ex.controls["periods"].value = 5.0
     r = ex.result
-    assert r.t_span == pytest.approx(5.0 * r.t_reference)
+    # the package's one record-length policy: a whole number of time units
+    assert r.t_span == math.ceil(5.0 * r.t_reference)
     assert r.trajectory.t_max == pytest.approx(r.t_span)
-    assert ex.axes["x"].get_xlim() == pytest.approx((0.0, 5.0))
+    assert ex.axes["x"].get_xlim() == pytest.approx((0.0, r.t_span / r.t_reference))
 
 
 def test_alpha_and_ratio_set_the_release_point(ex):
@@ -171,6 +181,38 @@ def test_alpha_and_ratio_set_the_release_point(ex):
     assert ex.lines["xy0"].get_xdata()[0] == pytest.approx(0.04)
     ex2 = Explorer(kappa=0.03, x0=0.02, y0=0.05, periods=3.0)
     assert ex2.release_point == pytest.approx((0.02, 0.05))
+
+
+def test_a_release_on_the_y_axis_is_a_real_release():
+    ex = Explorer(kappa=0.03, x0=0, y0=0.08, periods=3.0)
+    assert ex.release_point == (0.0, 0.08)
+    tr = ex.result.trajectory
+    assert ex.result.error is None and (tr.x0, tr.y0) == (0.0, 0.08)
+    assert np.max(np.abs(tr.y)) == pytest.approx(0.08, rel=1e-3)  # it swings
+    assert "set directly" in ex.readout.value
+    # moving α returns to the sliders
+    ex.controls["alpha"].value = 0.02
+    assert ex.release_point == pytest.approx((0.02, 0.02 * ex.controls["ratio"].value))
+    assert "set directly" not in ex.readout.value
+
+
+def test_a_release_with_a_negative_coordinate_is_a_real_release(ex):
+    ex.set(x0=-0.03, y0=0.06)
+    assert ex.release_point == pytest.approx((-0.03, 0.06))
+    tr = ex.result.trajectory
+    assert (tr.x0, tr.y0) == pytest.approx((-0.03, 0.06))
+    # mirror symmetry x -> -x of the equations: the same modulation period
+    mirrored = pendulum.modulation(
+        pendulum.simulate(0.03, 0.03, 0.06, tr.t_max, model="reduced", tol=tr.tol)
+    )
+    assert ex.values["T_numerics"] == pytest.approx(mirrored.period, rel=1e-6)
+
+
+def test_a_value_outside_a_slider_is_reported_not_clipped(ex):
+    ex.set(kappa=0.15)
+    assert ex.controls["kappa"].value == 0.15
+    assert ex.result.inputs["kappa"] == 0.15
+    assert "outside the slider" in ex.readout.value and "0.15" in ex.readout.value
 
 
 def test_model_switch_changes_the_numerics_not_the_predictions(ex):
@@ -202,7 +244,6 @@ def test_overlays_can_be_switched_off(ex):
     assert ex.values["T_numerics"] is not None
 
 
-@pytest.mark.skipif(not _theory("multiscale"), reason="pendulum.multiscale not available")
 def test_formula_overlay_is_drawn(ex):
     assert len(ex.lines["xy_ms"].get_xdata()) > 10
     assert len(ex.lines["x_ms_hi"].get_xdata()) > 10
@@ -211,10 +252,6 @@ def test_formula_overlay_is_drawn(ex):
 
 def test_damping_control():
     ex = Explorer(**FAST)
-    if not ex.damping_supported:
-        ex.controls["damping"].value = 0.001
-        assert "damping is not supported" in ex.message.value
-        return
     undamped = ex.result.trajectory
     ex.controls["damping"].value = 0.001
     tr = ex.result.trajectory
@@ -248,24 +285,12 @@ def test_bob_at_rest_shows_a_message(ex):
     assert "pendulum-error" in ex.message.value
 
 
-@pytest.mark.skipif(not _theory("multiscale"), reason="pendulum.multiscale not available")
 def test_formula_without_a_physical_root_is_not_an_error():
     ex = Explorer(kappa=0.0, alpha=0.03, ratio=2.0, periods=1.0)
     assert ex.result.error is None
     assert ex.values["status_multiscale"] == "outside validity"
     assert "paper&#x27;s formulas: outside validity" in ex.readout.value
     assert ex.values["T_numerics"] is None  # κ = 0 released from rest: planar, no modulation
-
-
-def test_missing_theories_degrade_gracefully(monkeypatch):
-    monkeypatch.setattr(widgets, "_theory_module", lambda name: "ImportError: hidden")
-    ex = Explorer(**FAST)
-    assert ex.result.error is None
-    assert ex.values["status_multiscale"] == ex.values["status_slowflow"] == "not available"
-    assert "paper&#x27;s formulas: not available" in ex.readout.value
-    assert "slow flow: not available" in ex.readout.value
-    assert ex.result.reference == "linear normal modes"
-    assert ex.values["T_numerics"] is not None
 
 
 def test_a_failing_drawing_is_contained(ex, monkeypatch):
@@ -330,11 +355,8 @@ def test_validity_widget_moves_its_cut():
     after = w.values
     assert after["alpha"] == pytest.approx(0.04) and before["alpha"] == pytest.approx(0.02)
     for src in ("multiscale", "slowflow"):
-        if _theory(src):
-            e1, e2 = before[f"error_{src}"], after[f"error_{src}"]
-            assert np.all(np.isfinite(e1)) and not np.allclose(e1, e2)
-        else:
-            assert "not available" in w.readout.value
+        e1, e2 = before[f"error_{src}"], after[f"error_{src}"]
+        assert np.all(np.isfinite(e1)) and not np.allclose(e1, e2)
 
 
 def test_in_voila_reads_the_environment(monkeypatch):
