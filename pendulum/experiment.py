@@ -48,11 +48,18 @@ import numpy as np
 
 from .params import check_finite, check_positive
 from .records import Modulation, Trajectory
+from .simulation import DEFAULT_GAMMA
 from .spectral import ModulationWarning, modulation
 from .tracker import Track, load_csv
 
 __all__ = [
     "analyse",
+    "infer_kappa",
+    "estimate_rotation",
+    "release_amplitudes",
+    "kappa_from_detuning",
+    "kappa_2d_from_kappa",
+    "KAPPA_MODELS",
     "load_csv",
     "synthetic_measurement",
     "Track",
@@ -119,9 +126,15 @@ def _check_inputs(t, x, y, length, g, scale, rotate, t_release, min_periods):
     length = check_positive("length", length)
     g = check_positive("g", g)
     scale = check_positive("scale", scale)
-    rotate = check_finite("rotate", rotate)
-    if not -2 * math.pi <= rotate <= 2 * math.pi:
-        raise ValueError(f"rotate is in radians and must satisfy |rotate| <= 2π; got {rotate!r}")
+    if isinstance(rotate, str):
+        if rotate != "auto":
+            raise ValueError(f"rotate must be 'auto' or an angle in radians; got {rotate!r}")
+    else:
+        rotate = check_finite("rotate", rotate)
+        if not -2 * math.pi <= rotate <= 2 * math.pi:
+            raise ValueError(
+                f"rotate is in radians and must satisfy |rotate| <= 2π; got {rotate!r}"
+            )
     if t_release is not None:
         t_release = check_finite("t_release", t_release)
         if t_release > t[0]:
@@ -249,6 +262,410 @@ def _lines(tau, x, y, n_lines, method, dt) -> Modulation:
         return modulation(record, n_lines=n_lines, method=method, analysis_dt=dt)
 
 
+# ================================================================ the lab
+#: Slow flows :func:`infer_kappa` can correct the frequencies with: the model's
+#: name and the theory registry's name of its resonant slow flow.
+KAPPA_MODELS = {"sphere": "slowflow-sphere", "reduced": "slowflow"}
+#: Largest κ :func:`infer_kappa` searches.
+KAPPA_MAX = 0.5
+#: Length of the start of the record that :func:`release_amplitudes` fits, in swings.
+RELEASE_SWINGS = 3
+
+
+def _turn(x: np.ndarray, y: np.ndarray, angle: float) -> tuple[np.ndarray, np.ndarray]:
+    """Turn ``(x, y)`` counter-clockwise by ``angle`` (the convention of ``rotate``)."""
+    c, s = math.cos(angle), math.sin(angle)
+    return c * x - s * y, s * x + c * y
+
+
+def _measure(tau, xd, yd, n_lines, method):
+    """Lines and fields of a dimensionless record in the rod's axes, noise-checked."""
+    dt = float(tau[1] - tau[0])
+    floor = {"x": _noise_line_amplitude(xd, dt), "y": _noise_line_amplitude(yd, dt)}
+    num = _lines(tau, xd, yd, n_lines, method, dt)
+    # A component whose main line does not stand out of its noise is not swinging
+    # (a planar swing seen with tracking noise): analyse it as identically zero.
+    quiet = [
+        c
+        for c in ("x", "y")
+        if num.meta[f"lines_{c}"] is not None
+        and num.meta[f"lines_{c}"].amplitude[0] < SIGNIFICANCE * floor[c]
+    ]
+    if len(quiet) == 2:
+        raise ValueError(
+            "neither x nor y shows a swing above the tracking noise: nothing to analyse "
+            "(check the track, the scale and the units of x and y)"
+        )
+    if quiet:
+        zero = np.zeros_like(tau)
+        num = _lines(tau, zero if "x" in quiet else xd, zero if "y" in quiet else yd,
+                     n_lines, method, dt)  # fmt: skip
+    values = num.as_dict()
+    dropped_lines = list(quiet)
+    for c in ("x", "y"):  # side lines lost in the noise: no modulation depth
+        side = num.meta.get(f"h_{c}_side")
+        if side is not None and side < SIGNIFICANCE * floor[c]:
+            values[f"sigma_{c}_side"] = values[f"zeta_{c}"] = None
+            dropped_lines.append(f"sigma_{c}_side")
+    return num, values, dropped_lines, floor
+
+
+def _two_main_lines(tau, x, y, n_lines, method):
+    """The two strongest distinct lines of the pair ``x, y``: ``(low, high)`` or None."""
+    num = _lines(tau, x, y, n_lines, method, float(tau[1] - tau[0]))
+    cand = []
+    for c in ("x", "y"):
+        lines = num.meta.get(f"lines_{c}")
+        if lines is not None:
+            cand += list(zip(lines.frequency.tolist(), lines.amplitude.tolist(), strict=True))
+    cand.sort(key=lambda fa: -fa[1])
+    if not cand:
+        return None
+    resolution = 2 * math.pi / float(tau[-1])
+    f1, a1 = cand[0]
+    noise = max(
+        _noise_line_amplitude(x, tau[1] - tau[0]), _noise_line_amplitude(y, tau[1] - tau[0])
+    )
+    for f2, a2 in cand[1:]:
+        if abs(f2 - f1) > 0.3 * resolution and abs(f2 - f1) < 0.2:
+            if a2 < SIGNIFICANCE * noise:
+                return None
+            return tuple(sorted((f1, f2)))
+    return None
+
+
+def estimate_rotation(
+    tau, x, y, *, damping: float = 0.0, n_lines: int = 6, method="naff", lines=None
+):
+    """The camera's tilt from the data: the angle that turns them onto the rod's axes.
+
+    In the rod's axes the x spectrum holds the lines ``σ_x + 2kΔσ`` and the y
+    spectrum the lines ``σ_y + 2kΔσ`` (the resonant slow flow's structure;
+    the two sets never meet). So the σ_x line swings along the rod's x axis
+    only and the σ_y line along y only, whatever the modulation. A least-squares
+    fit of both camera components with the lines ``σ_x + 2kΔσ`` and
+    ``σ_y + 2kΔσ``, ``|k| <= 3`` (decaying as ``exp(-damping t)``) gives each
+    line's 2×2 matrix of cosine and sine coefficients; its leading singular
+    vector is the direction the line swings in. The two directions (the σ_y
+    line's turned back by 90°) are averaged as doubled angles, weighted by the
+    lines' amplitudes.
+
+    Parameters
+    ----------
+    tau : ndarray
+        Evenly spaced dimensionless times (units of ``1/ω_y``).
+    x, y : ndarray
+        Positions in the camera's axes (any unit), mean removed.
+    damping : float
+        Dimensionless amplitude decay rate (keyword-only, like the rest).
+    n_lines, method
+        As in :func:`analyse`.
+    lines : (float, float), optional
+        The frequencies of the two main lines, if known (then no spectrum is
+        taken).
+
+    Returns
+    -------
+    (float, str)
+        The angle in radians, in ``(−π/2, π/2]``, with the convention of
+        ``rotate`` in :func:`analyse` (data turned counter-clockwise by it lie
+        in the rod's axes; the lower-frequency line is x), and how it was
+        found. With fewer than two significant lines, ``0.0`` and a note.
+    """
+    if lines is None:
+        pair = _two_main_lines(tau, x, y, min(n_lines, 4), method)
+        if pair is None:
+            return 0.0, "none: a single spectral line (a swing along one axis); rotation 0 used"
+        # In the camera's axes each component holds both close main lines, which
+        # biases their frequencies; measured again in the nearly turned axes they
+        # are clean, and the second fit is exact to the record's accuracy.
+        first, _ = estimate_rotation(tau, x, y, damping=damping, lines=pair)
+        again = _lines(tau, *_turn(x, y, first), 2, method, float(tau[1] - tau[0]))
+        if again.sigma_x is not None and again.sigma_y is not None:
+            pair = (again.sigma_x, again.sigma_y)
+    lo, hi = sorted(lines if lines is not None else pair)
+    d = hi - lo
+    # The x lines sigma_x + 2k dsigma and the y lines sigma_y + 2k dsigma, |k| <= 3:
+    # fitting their neighbours keeps them from leaking into the two main lines.
+    freqs = [lo + 2 * k * d for k in range(-3, 4)] + [hi + 2 * k * d for k in range(-3, 4)]
+    env = np.exp(-damping * tau)
+    cols = [np.ones_like(tau)]
+    for f in freqs:
+        cols += [env * np.cos(f * tau), env * np.sin(f * tau)]
+    A = np.column_stack(cols)
+    coef, *_ = np.linalg.lstsq(A, np.column_stack([x, y]), rcond=None)
+    angles, weights = [], []
+    for k, turn in ((3, 0.0), (10, math.pi / 2)):  # sigma_x line along x; sigma_y along y
+        M = coef[1 + 2 * k : 3 + 2 * k, :].T  # rows: camera x, y; columns: cos, sin
+        u, sv, _ = np.linalg.svd(M)
+        angles.append(math.atan2(u[1, 0], u[0, 0]) - turn)
+        weights.append(sv[0])
+    c = sum(w * math.cos(2 * a) for a, w in zip(angles, weights, strict=True))
+    s = sum(w * math.sin(2 * a) for a, w in zip(angles, weights, strict=True))
+    theta = 0.5 * math.atan2(s, c)  # the rod's x axis, seen in the camera's axes
+    rotation = -theta
+    if rotation <= -math.pi / 2:
+        rotation += math.pi
+    return float(rotation), "auto: directions of the sigma_x and sigma_y lines"
+
+
+def release_amplitudes(tau, x, y, num: Modulation, *, damping=0.0, shift=0.0):
+    """Release amplitudes ``(x0, y0)``, from the first swings of the record.
+
+    Fits ``exp(-damping t) (a cos σt + b sin σt) + c`` to each component over its
+    first :data:`RELEASE_SWINGS` swings (σ = its main line) and takes the
+    amplitude ``sqrt(a² + b²)``, undoing the decay since release (``shift``,
+    in ``1/ω_y``, when the release time is known). Over a few swings the slow
+    flow hardly moves the amplitudes (released from rest they start at a
+    turning point of the exchange), so this is the release point if filming
+    began soon after release. Returns magnitudes in units of ``l`` (0 for a
+    component with no line).
+    """
+    out = []
+    span = RELEASE_SWINGS * 2 * math.pi
+    m = tau <= tau[0] + span
+    tt = tau[m] - tau[0]
+    env = np.exp(-damping * tt)
+    for c, sig in (("x", x), ("y", y)):
+        f = getattr(num, f"sigma_{c}")
+        if f is None:
+            out.append(0.0)
+            continue
+        A = np.column_stack([np.ones_like(tt), env * np.cos(f * tt), env * np.sin(f * tt)])
+        coef, *_ = np.linalg.lstsq(A, sig[m], rcond=None)
+        out.append(float(math.hypot(coef[1], coef[2]) * math.exp(damping * (shift + tau[0]))))
+    return tuple(out)
+
+
+def _rms_decay(damping: float, t0: float, t1: float) -> float:
+    """``sqrt(mean(exp(-2 damping t)))`` over ``[t0, t1]``: the amplitude a record measures.
+
+    The amplitude-dependent frequency shifts go as the amplitude squared, so a
+    decaying record measures them at the rms amplitude over its span.
+    """
+    if damping == 0 or t1 <= t0:
+        return math.exp(-damping * t0)
+    k = 2 * damping
+    return math.sqrt((math.exp(-k * t0) - math.exp(-k * t1)) / (k * (t1 - t0)))
+
+
+def _slow_flow(model: str):
+    """The predict function of a model's resonant slow flow, from the theory registry."""
+    from . import theory
+
+    name = KAPPA_MODELS[model]
+    if name in theory.names():
+        return theory.get(name).predict
+    # Until the registry holds the sphere's slow flow: the sphere is the paraboloid
+    # with three quarters of its coupling, H_s(δ) = (3/4) H_p(4δ/3) (both surfaces are
+    # isotropic, so the quartic averaged Hamiltonian is c1 N² − c L², and Airy's
+    # precession rates 3/8 and 1/2 give the ratio of c).
+    from .slowflow import detuning
+    from .slowflow import predict as parab
+
+    def predict(kappa, x0, y0):
+        d = 4 * detuning(kappa) / 3
+        m = parab(1 - (1 - d) ** 2, x0, y0)
+        ds = 0.75 * m.delta_sigma
+        sy = 1 - detuning(0.0) - (x0 * x0 + y0 * y0) / 16
+        return Modulation(None, None, sy, None, ds, None, None, math.pi / abs(ds),
+                          source="slowflow-sphere")  # fmt: skip
+
+    return predict
+
+
+def kappa_from_detuning(kappa_2d: float, gamma: float | None) -> float:
+    """κ of the 3-D rod with the linear detuning of a 2-D model's ``kappa_2d``.
+
+    The 2-D models have ``ω_x² = 1 − κ``. The rod (models ``rod`` and ``exact``,
+    rod-to-bob mass ratio γ) has ``γκω⁴ − (1 + κ + γκ)ω² + 1 = 0``, so the same
+    ``ω_x`` means ``κ = (1 − ω²) / (ω² (1 + γ (1 − ω²)))``. ``gamma=None``
+    returns ``kappa_2d``.
+    """
+    if gamma is None:
+        return float(kappa_2d)
+    w2 = 1 - kappa_2d
+    return float(kappa_2d / (w2 * (1 + gamma * kappa_2d)))
+
+
+def kappa_2d_from_kappa(kappa: float, gamma: float | None) -> float:
+    """Inverse of :func:`kappa_from_detuning`: the 2-D κ with the rod's ``ω_x``."""
+    if gamma is None or kappa == 0:
+        return float(kappa)
+    a, b = gamma * kappa, -(1 + kappa + gamma * kappa)
+    w2 = 2 / (-b + math.sqrt(b * b - 4 * a)) if a > 0 else -1 / b
+    return float(1 - w2)
+
+
+def infer_kappa(delta_sigma, sigma_y, x0, y0, *, model="sphere", gamma=DEFAULT_GAMMA) -> float:
+    """κ from measured frequencies, corrected by a resonant slow flow.
+
+    Finds the 2-D κ for which the slow flow of ``model``, released at
+    ``(x0, y0)``, has the measured ratio ``Δσ/σ_y`` (a ratio of measured
+    frequencies, so an error in the length or in ``g`` cancels), then turns
+    it into the rod's κ with :func:`kappa_from_detuning`. The slow flow holds
+    the amplitude-dependent shifts of both lines, which a first-order formula
+    such as the paper's Eq. (40) gets wrong at the amplitudes of a real
+    experiment.
+
+    Parameters
+    ----------
+    delta_sigma, sigma_y : float
+        Measured ``σ_y − σ_x`` and ``σ_y`` (any common unit), ``Δσ > 0``.
+    x0, y0 : float
+        Release amplitudes in units of ``l`` (at the amplitude the record
+        measures: the release times the rms decay factor), both ``> 0``.
+    model : {"sphere", "reduced"}
+        Whose slow flow (keyword-only).
+    gamma : float or None
+        See :func:`kappa_from_detuning`.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        If no κ in ``[0, KAPPA_MAX]`` gives the measured ratio.
+    """
+    from scipy.optimize import brentq
+
+    if model not in KAPPA_MODELS:
+        raise ValueError(
+            f"model must be one of {', '.join(map(repr, KAPPA_MODELS))}; got {model!r}"
+        )
+    delta_sigma, sigma_y = (
+        check_finite("delta_sigma", delta_sigma),
+        check_positive("sigma_y", sigma_y),
+    )
+    x0, y0 = check_positive("x0", abs(x0)), check_positive("y0", abs(y0))
+    target = abs(delta_sigma) / sigma_y
+    predict = _slow_flow(model)
+
+    def gap(k2):
+        m = predict(k2, x0, y0)
+        return abs(m.delta_sigma) / m.sigma_y - target
+
+    k2 = _secant(gap, 2 * target, 2.1 * target, target)
+    if k2 is None:
+        lo, hi = 1e-7, KAPPA_MAX
+        if gap(lo) > 0 or gap(hi) < 0:
+            raise ValueError(
+                f"no kappa in [0, {KAPPA_MAX:g}] gives the measured Δσ/σ_y = {target:.4g} with "
+                f"the {model} slow flow released at ({x0:.3g}, {y0:.3g}); check the length and "
+                "that the record holds the two main lines"
+            )
+        k2 = brentq(gap, lo, hi, xtol=1e-10, rtol=1e-10)
+    return kappa_from_detuning(k2, gamma)
+
+
+def _secant(f, a, b, scale, tol=1e-9, max_iter=12):
+    """Root of ``f`` by the secant method from ``a, b``; None if it leaves ``(0, KAPPA_MAX)``.
+
+    The slow flow's Δσ is nearly linear in κ, so a few steps suffice; each step is
+    one slow-flow prediction, far fewer than bisection needs.
+    """
+    fa, fb = f(a), f(b)
+    for _ in range(max_iter):
+        if fb == fa:
+            return None
+        a, fa, b = b, fb, b - fb * (b - a) / (fb - fa)
+        if not 0 < b < KAPPA_MAX:
+            return None
+        fb = f(b)
+        if abs(fb) <= tol * scale or abs(b - a) <= 1e-12:
+            return b
+    return None
+
+
+def _kappa_or_none(num, release, rms, model, gamma):
+    if num.delta_sigma is None or num.sigma_y is None or min(release) <= 0:
+        return None, "no modulation: κ needs both lines"
+    a, b = release[0] * rms, release[1] * rms
+    if a * a + b * b >= 0.25:
+        return None, "release too large for the slow flow (x0² + y0² >= 0.25)"
+    try:
+        return infer_kappa(num.delta_sigma, num.sigma_y, a, b, model=model, gamma=gamma), (
+            f"{model} slow flow at the rms amplitude of the record"
+            + ("" if gamma is None else f", rod relation with gamma = {gamma:g}")
+        )
+    except ValueError as exc:
+        return None, str(exc)
+
+
+def _window_errors(tau, xc, yc, rotate, rotation, windows, n_lines, method, model, gamma,
+                   shift, release, num_full, omega_y, damping, damping_err, kappa,
+                   rms_full):  # fmt: skip
+    """Standard errors from the scatter over overlapping sub-windows of the record.
+
+    Each window is measured as the whole record is (its own damping, tilt and
+    lines); its κ comes from the slow flow linearised about the whole record's
+    solution in the two things that change between windows, the ratio
+    ``Δσ/σ_y`` and the rms amplitude.
+    """
+    period = num_full.period
+    if windows == 0:
+        return {"damping": damping_err}, "none (windows=0)"
+    D = float(tau[-1])
+    w = 0.4 * D if period is None else max(0.4 * D, 2.5 * period)
+    if w > 0.8 * D:
+        need = "" if period is None else f" (about {2.5 * period / 0.8 / omega_y:.0f} s)"
+        return {"damping": damping_err}, f"none: record too short for sub-windows{need}"
+    lin = None
+    if kappa is not None:
+        predict = _slow_flow(model)
+        k2 = kappa_2d_from_kappa(kappa, gamma)
+        a, b = release[0] * rms_full, release[1] * rms_full
+
+        def ratio(k, f=1.0):
+            m = predict(k, a * f, b * f)
+            return abs(m.delta_sigma) / m.sigma_y
+
+        r0 = ratio(k2)
+        lin = (k2, r0, (ratio(k2 * 1.01) - r0) / (0.01 * k2), (ratio(k2, 1.01) - r0) / 0.01)
+    pair = None
+    if num_full.sigma_x is not None and num_full.sigma_y is not None:
+        pair = (num_full.sigma_x, num_full.sigma_y)
+    starts = np.linspace(0.0, D - w, windows)
+    rows: dict[str, list[float]] = {}
+    for t0 in starts:
+        m = (tau >= t0) & (tau <= t0 + w)
+        tt, xw, yw = tau[m] - tau[m][0], xc[m], yc[m]
+        try:
+            dmp, _ = _damping_rate(tt, xw, yw, 2 * math.pi)
+            dmp = 0.0 if not math.isfinite(dmp) else dmp
+            rot = rotation
+            if rotate == "auto" and pair is not None:
+                rot = estimate_rotation(tt, xw, yw, damping=dmp, lines=pair)[0]
+            num, values, _, _ = _measure(tt, *_turn(xw, yw, rot), min(n_lines, 4), method)
+        except ValueError:
+            continue
+        kw = None
+        if lin is not None and num.delta_sigma is not None and num.sigma_y is not None:
+            rms = _rms_decay(damping, shift + tau[m][0], shift + tau[m][-1])
+            k2, r0, r_k, r_s = lin
+            r = abs(num.delta_sigma) / num.sigma_y
+            kw = kappa_from_detuning(k2 + (r - r0 - r_s * (rms / rms_full - 1)) / r_k, gamma)
+        vals = {**{k: values[k] for k in ("sigma_x", "sigma_y", "delta_sigma", "period")},
+                "damping": dmp, "kappa": kw, "rotation": rot}  # fmt: skip
+        for k, v in vals.items():
+            if v is not None:
+                rows.setdefault(k, []).append(float(v))
+    scale = math.sqrt(w / D)
+    errors = {k: float(np.std(v, ddof=1) * scale) for k, v in rows.items() if len(v) >= 2}
+    if "period" in errors:
+        errors["period_s"] = errors["period"] / omega_y
+    if math.isfinite(damping_err):
+        errors["damping"] = max(errors.get("damping", 0.0), damping_err)
+    if rotate != "auto":
+        errors.pop("rotation", None)
+    return errors, (
+        f"scatter over {windows} overlapping sub-windows of {w / omega_y:.0f} s, scaled by "
+        f"sqrt(window/record) = {scale:.2f}"
+    )
+
+
 # =================================================================== analyse
 def analyse(
     t,
@@ -258,11 +675,14 @@ def analyse(
     g: float = 9.81,
     *,
     scale: float = 1.0,
-    rotate: float = 0.0,
+    rotate: float | str = "auto",
     t_release: float | None = None,
     n_lines: int = 6,
     method: str = "naff",
     min_periods: float = 2.0,
+    model: str = "sphere",
+    gamma: float | None = DEFAULT_GAMMA,
+    windows: int = 4,
 ) -> Modulation:
     """Measure the modulation of a tracked pendulum, in the paper's units.
 
@@ -286,12 +706,19 @@ def analyse(
         Gravitational acceleration in m/s², ``> 0``.
     scale : float
         Metres per unit of ``x`` and ``y`` (e.g. metres per pixel), ``> 0``.
-    rotate : float
+    rotate : float or "auto"
         Angle in radians, ``|rotate| <= 2π``, by which the data are turned
         counter-clockwise (in the camera's ``x, y`` plane) onto the rod's
         axes: ``x' = x cos(rotate) − y sin(rotate)``,
         ``y' = x sin(rotate) + y cos(rotate)``. If the camera's axes are turned
-        by ``θ`` counter-clockwise from the rod's, pass ``rotate=θ``.
+        by ``θ`` counter-clockwise from the rod's, pass ``rotate=θ``. This is
+        the one sign convention of ``meta["rotation"]``. ``"auto"`` (the
+        default) estimates the angle from the data: the σ_x line oscillates
+        along the rod's x axis only and the σ_y line along y only, so the
+        directions in which the two main lines swing give the rod's axes (see
+        :func:`estimate_rotation`); the lower-frequency line is x. With one
+        line only (a swing along an axis) the angle cannot be told from the
+        data: then 0 is used and ``meta["rotation_method"]`` says so.
     t_release : float, optional
         Time of release from rest on the clock of ``t`` (``<= t[0]``). The
         sign of ζ refers to the relative phase of the lines at this time,
@@ -304,7 +731,21 @@ def analyse(
         See :func:`pendulum.peaks`.
     min_periods : float
         The record must span at least this many modulation periods ``T``
-        (``>= 1``); a shorter one raises ``ValueError``.
+        (``>= 1``); a shorter one raises ``ValueError`` that says how long a
+        record is needed.
+    model : {"sphere", "reduced"}
+        Whose resonant slow flow corrects the measured frequencies for their
+        amplitude-dependent shifts when κ is inferred (:func:`infer_kappa`):
+        ``"sphere"`` (a real bob on a string, the default) or ``"reduced"``
+        (the paper's paraboloid).
+    gamma : float or None
+        Rod-to-bob mass ratio used to turn the linear detuning into κ with the
+        3-D rod's relation (the ``rod`` and ``exact`` models), ``>= 0``;
+        ``None`` uses the 2-D models' ``ω_x² = 1 − κ`` instead. It moves κ by
+        a relative ``O(κ)``; γ itself enters only at ``O(γκ²)``.
+    windows : int
+        Number of overlapping sub-windows of the record whose scatter gives
+        the error bars (``>= 2``, or 0 to skip the error estimate).
 
     Returns
     -------
@@ -320,8 +761,18 @@ def analyse(
         ``1/e`` time), ``quality_factor`` (``1/(2 damping)``),
         ``amplitude_factor_mid`` (see the module's *Damping*), ``noise_m``
         (the tracking noise of x and y estimated from the spectrum, m),
-        ``insignificant`` (components or side lines dropped as noise), and
-        the line tables ``lines_x``, ``lines_y``.
+        ``insignificant`` (components or side lines dropped as noise), the
+        line tables ``lines_x``, ``lines_y``; and the lab's results:
+        ``kappa`` with ``kappa_error`` (see ``model``, ``gamma``),
+        ``rotation`` (rad, the convention of ``rotate``) with
+        ``rotation_error`` and ``rotation_method``, ``release`` (the release
+        amplitudes ``(x0, y0)`` in units of ``l``, from the first swings of the
+        record, see :func:`release_amplitudes`), ``amplitude_factor_rms``
+        (the rms decay factor over the record, which scales the release to
+        the amplitudes the record measures), ``errors`` (a dict of one
+        standard error per field: ``sigma_x``, ``sigma_y``, ``delta_sigma``,
+        ``period``, ``period_s``, ``damping``, ``kappa``, ``rotation``...)
+        with ``error_method``.
 
     Raises
     ------
@@ -386,45 +837,47 @@ def analyse(
             f"(film at {omega_y:.3g} frames per second or more)"
         )
 
+    if model not in KAPPA_MODELS:
+        raise ValueError(
+            f"model must be one of {', '.join(map(repr, KAPPA_MODELS))}; got {model!r}"
+        )
+    if gamma is not None:
+        gamma = check_finite("gamma", gamma)
+        if gamma < 0:
+            raise ValueError(
+                f"gamma (rod-to-bob mass ratio) must satisfy gamma >= 0; got {gamma!r}"
+            )
+    if (
+        isinstance(windows, bool)
+        or not isinstance(windows, (int, np.integer))
+        or windows == 1
+        or windows < 0
+    ):
+        raise ValueError(f"windows must be 0 or an integer >= 2; got {windows!r}")
+
     grid, xs, ys, dt_s, note = _uniform(t, x, y, omega_y)
     xs, ys = xs * scale, ys * scale
     offset = (float(np.mean(xs)), float(np.mean(ys)))
     xs, ys = xs - offset[0], ys - offset[1]
-    c, s = math.cos(rotate), math.sin(rotate)
-    xs, ys = c * xs - s * ys, s * xs + c * ys
     if max(np.max(np.abs(xs)), np.max(np.abs(ys))) == 0:
         raise ValueError("x and y are constant: the bob never moves, nothing to analyse")
-
     tau = (grid - grid[0]) * omega_y
-    xd, yd = xs / length, ys / length
     dt = float(tau[1] - tau[0])
-    floor = {"x": _noise_line_amplitude(xd, dt), "y": _noise_line_amplitude(yd, dt)}
-    num = _lines(tau, xd, yd, n_lines, method, dt)
-    # A component whose main line does not stand out of its noise is not swinging
-    # (a planar swing seen with tracking noise): analyse it as identically zero.
-    quiet = [
-        c
-        for c in ("x", "y")
-        if num.meta[f"lines_{c}"] is not None
-        and num.meta[f"lines_{c}"].amplitude[0] < SIGNIFICANCE * floor[c]
-    ]
-    if len(quiet) == 2:
-        raise ValueError(
-            "neither x nor y shows a swing above the tracking noise: nothing to analyse "
-            "(check the track, the scale and the units of x and y)"
+    xc, yc = xs / length, ys / length  # camera axes, dimensionless
+    # Damping is the same in every frame of axes: x² + y² does not see a rotation.
+    damping, damping_err = _damping_rate(tau, xc, yc, 2 * math.pi)
+    if not math.isfinite(damping):
+        damping, damping_err = 0.0, float("nan")
+    if rotate == "auto":
+        rotation, rotation_method = estimate_rotation(
+            tau, xc, yc, damping=damping, n_lines=n_lines, method=method
         )
-    if quiet:
-        zero = np.zeros_like(tau)
-        num = _lines(tau, zero if "x" in quiet else xd, zero if "y" in quiet else yd,
-                     n_lines, method, dt)  # fmt: skip
-    values = num.as_dict()
-    dropped_lines = list(quiet)
-    for c in ("x", "y"):  # side lines lost in the noise: no modulation depth
-        side = num.meta.get(f"h_{c}_side")
-        if side is not None and side < SIGNIFICANCE * floor[c]:
-            values[f"sigma_{c}_side"] = values[f"zeta_{c}"] = None
-            dropped_lines.append(f"sigma_{c}_side")
+    else:
+        rotation, rotation_method = rotate, "given"
+    xd, yd = _turn(xc, yc, rotation)
+    xs, ys = xd * length, yd * length
 
+    num, values, dropped_lines, floor = _measure(tau, xd, yd, n_lines, method)
     duration = float(tau[-1])
     if num.period is not None and duration < min_periods * num.period:
         raise ValueError(
@@ -434,20 +887,23 @@ def analyse(
             f"least {min_periods * num.period / omega_y:.4g} s"
         )
 
-    sigma_main = [v for v in (num.sigma_x, num.sigma_y) if v is not None]
-    damping, damping_err = _damping_rate(tau, xd, yd, 2 * math.pi / float(np.mean(sigma_main)))
     shift = 0.0 if t_release is None else (t[0] - t_release) * omega_y
     if shift:
         zx, zy = _rephase(num, shift)
         values["zeta_x"] = None if values["zeta_x"] is None else zx
         values["zeta_y"] = None if values["zeta_y"] is None else zy
     t_mid = shift + duration / 2
+    release = release_amplitudes(tau, xd, yd, num, damping=damping, shift=shift)
+    rms = _rms_decay(damping, shift, shift + duration)
+    kappa, kappa_note = _kappa_or_none(num, release, rms, model, gamma)
     meta: dict[str, Any] = {
         "length": length,
         "g": g,
         "omega_y": omega_y,
         "scale": scale,
         "rotate": rotate,
+        "rotation": float(rotation),
+        "rotation_method": rotation_method,
         "offset_m": offset,
         **note,
         "n_input": len(t),
@@ -470,7 +926,13 @@ def analyse(
         "damping_per_s": damping * omega_y,
         "decay_time_s": (1 / (damping * omega_y)) if damping > 0 else math.inf,
         "quality_factor": (1 / (2 * damping)) if damping > 0 else math.inf,
-        "amplitude_factor_mid": math.exp(-damping * t_mid) if math.isfinite(damping) else 1.0,
+        "amplitude_factor_mid": math.exp(-damping * t_mid),
+        "amplitude_factor_rms": rms,
+        "release": release,
+        "model": model,
+        "gamma": gamma,
+        "kappa": kappa,
+        "kappa_note": kappa_note,
         "noise_m": {c: floor[c] * math.sqrt(len(tau) / 6) * length for c in ("x", "y")},
         "insignificant": dropped_lines,
         "method": method,
@@ -478,6 +940,14 @@ def analyse(
     for k in ("lines_x", "lines_y", "h_x", "h_y", "h_x_side", "h_y_side"):
         if k in num.meta:
             meta[k] = num.meta[k]
+    errors, error_method = _window_errors(
+        tau, xc, yc, rotate, rotation, windows, n_lines, method, model, gamma, shift, release,
+        num, omega_y, damping, damping_err, kappa, rms,
+    )  # fmt: skip
+    meta["errors"] = errors
+    meta["error_method"] = error_method
+    meta["kappa_error"] = errors.get("kappa")
+    meta["rotation_error"] = errors.get("rotation")
     return Modulation(**values, source="experiment", meta=meta)
 
 

@@ -30,7 +30,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-__all__ = ["Track", "load_csv", "DELIMITERS"]
+__all__ = ["Track", "load_csv", "write_tracker", "DELIMITERS"]
 
 #: Delimiters :func:`load_csv` tries, in this order of precedence.
 DELIMITERS = ("\t", ";", ",")
@@ -262,3 +262,39 @@ def load_csv(
     arr = np.array(data, dtype=float)
     t = arr[:, 0] / fps if use_frame else arr[:, 0]
     return Track(t, arr[:, 1], arr[:, 2])
+
+
+def write_tracker(path, t, x, y, *, name: str = "mass A", comments=(), delimiter: str = "\t"):
+    """Write ``t, x, y`` as Tracker's default text export (tab-separated).
+
+    The layout :func:`load_csv` reads: optional comment lines (each written
+    with a leading ``#``), the track's name, the column row ``t, x, y`` and one
+    row per frame, each line ending with a trailing delimiter as Tracker's do.
+    Times get 4 decimals (0.1 ms), positions 5 significant decimals (10 µm).
+
+    Parameters
+    ----------
+    path : str or path-like
+        The file to write (UTF-8).
+    t, x, y : array_like
+        Frame times (s) and positions (m), equal lengths.
+    name : str
+        The track's name, Tracker's first line.
+    comments : sequence of str
+        Lines written first, each prefixed with ``"# "``.
+    delimiter : str
+        Tab (Tracker's default), ``","`` or ``";"``.
+    """
+    if delimiter not in DELIMITERS:
+        raise ValueError(f"delimiter must be one of {DELIMITERS!r}; got {delimiter!r}")
+    t, x, y = (np.asarray(v, dtype=float) for v in (t, x, y))
+    if not (t.ndim == x.ndim == y.ndim == 1 and len(t) == len(x) == len(y)):
+        raise ValueError("t, x and y must be 1-D arrays of equal length")
+    d = delimiter
+    with open(path, "w", encoding="utf-8", newline="\n") as fh:
+        for line in comments:
+            fh.write(f"# {line}\n")
+        fh.write(f"{name}\n")
+        fh.write(f"t{d}x{d}y{d}\n")
+        for row in zip(t, x, y, strict=True):
+            fh.write(f"{row[0]:.4f}{d}{row[1]:.5f}{d}{row[2]:.5f}{d}\n")

@@ -74,7 +74,7 @@ def test_same_sampling_gives_the_same_numbers_to_rounding(traj):
     2π or the length shows at 1e-10."""
     ref = pendulum.modulation(traj, analysis_dt=traj.dt)
     t, x, y = _si(traj)
-    mod = analyse(t, x, y, length=L, g=G)
+    mod = analyse(t, x, y, length=L, g=G, rotate=0.0)  # auto finds ~1e-5 rad of nothing
     _close(mod, ref, freq=1e-11, zeta=1e-9)
 
 
@@ -126,8 +126,20 @@ def test_an_uncorrected_tilt_is_visible(traj, reference):
     theta = 0.3
     xc = x * math.cos(theta) + y * math.sin(theta)
     yc = -x * math.sin(theta) + y * math.cos(theta)
-    mod = analyse(t, xc, yc, length=L, g=G)
+    mod = analyse(t, xc, yc, length=L, g=G, rotate=0.0)
     assert abs(mod.meta["h_x"] / reference.meta["h_x"] - 1) > 0.01  # the test can fail
+
+
+@pytest.mark.parametrize("theta", [0.3, -0.05, 1.2])
+def test_auto_rotation_finds_the_tilt(traj, reference, theta):
+    """rotate="auto" (the default) turns the camera's axes back onto the rod's."""
+    t, x, y = _si(traj)
+    xc = x * math.cos(theta) + y * math.sin(theta)  # camera turned by theta
+    yc = -x * math.sin(theta) + y * math.cos(theta)
+    mod = analyse(t, xc, yc, length=L, g=G)
+    assert mod.meta["rotation_method"].startswith("auto")
+    assert mod.meta["rotation"] == pytest.approx(theta, abs=1e-4)
+    _close(mod, reference)
 
 
 def test_flipped_image_axis_changes_no_field(traj, reference):
