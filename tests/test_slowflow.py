@@ -9,6 +9,21 @@ import pendulum
 from pendulum import slowflow
 
 
+def _integrate(kappa, x0, y0, t, model="reduced"):
+    """The averaged equations integrated numerically (independent of the closed form)."""
+    from scipy.integrate import solve_ivp
+
+    delta = slowflow.detuning(kappa)
+
+    def f(_, s):
+        dA, dB = slowflow.rhs(s[0] + 1j * s[1], s[2] + 1j * s[3], delta, model=model)
+        return [dA.real, dA.imag, dB.real, dB.imag]
+
+    sol = solve_ivp(f, (0, t[-1]), [x0, 0, y0, 0], "DOP853", t_eval=t, rtol=1e-12, atol=1e-15)
+    assert sol.status == 0
+    return sol.y[0] + 1j * sol.y[1], sol.y[2] + 1j * sol.y[3]
+
+
 def test_slow_flow_conserves_its_invariants():
     kappa, x0, y0 = 0.01, 0.05, 0.1
     delta = slowflow.detuning(kappa)
@@ -33,7 +48,7 @@ def test_elliptic_period_equals_the_integrated_return_time():
     kappa, x0, y0 = 0.02, 0.04, 0.09
     T = slowflow.period(kappa, x0, y0)
     t = np.linspace(0, 1.5 * T, 30001)
-    A, _ = slowflow.solve(kappa, x0, y0, t)
+    A, _ = _integrate(kappa, x0, y0, t)
     p = np.abs(A) ** 2
     # p has its maximum at T/2 and returns to its minimum p0 at T.
     half = t[np.argmax(p[t < T])]
@@ -102,3 +117,42 @@ def test_slow_flow_trajectory_follows_the_simulation():
 def test_slow_flow_bad_input(args, name):
     with pytest.raises(ValueError, match=name):
         slowflow.predict(*args)
+
+
+@pytest.mark.parametrize("model", slowflow.MODELS)
+@pytest.mark.parametrize(
+    "kappa, x0, y0", [(0.01, 0.04, 0.08), (0.002, 0.1, 0.05), (0.05, 0.15, 0.1), (1e-4, 0.01, 0.08)]
+)
+def test_closed_form_is_the_integrated_slow_flow(model, kappa, x0, y0):
+    """A(t), B(t) from the elliptic functions equal the averaged equations integrated."""
+    T = slowflow.period(kappa, x0, y0, model=model)
+    t = np.linspace(0, 2.3 * T, 2001)
+    A, B = slowflow.solve(kappa, x0, y0, t, model=model)
+    Ai, Bi = _integrate(kappa, x0, y0, t, model=model)
+    scale = math.hypot(x0, y0)
+    # The phases drift by the integrator's error over ~2 periods; 1e-7 is far below
+    # anything a wrong closed form would give (a sign or a factor shows at 1e-1).
+    assert np.max(np.abs(A - Ai)) < 1e-7 * scale
+    assert np.max(np.abs(B - Bi)) < 1e-7 * scale
+
+
+@pytest.mark.parametrize("model", slowflow.MODELS)
+def test_mean_rotation_rates(model):
+    """omega_b - omega_a = pi/T: psi = 2 (arg B - arg A) advances by 2 pi per period."""
+    orb = slowflow.orbit(0.01, 0.04, 0.08, model=model)
+    t = np.linspace(0, 6 * orb.period, 60001)
+    A, B = _integrate(0.01, 0.04, 0.08, t, model=model)
+    # Over whole periods the periodic parts of the phases cancel.
+    rate_a = np.unwrap(np.angle(A))[-1] / t[-1]
+    rate_b = np.unwrap(np.angle(B))[-1] / t[-1]
+    assert rate_a == pytest.approx(orb.omega_a, rel=1e-7)
+    assert rate_b - rate_a == pytest.approx(math.pi / orb.period, rel=1e-6)
+
+
+def test_tiny_kappa_is_the_small_kappa_limit():
+    """Fixed cost as kappa -> 0, and continuous: kappa = 1e-12 and 1e-100 give the same lines."""
+    a, b = slowflow.predict(1e-12, 0.04, 0.08), slowflow.predict(1e-100, 0.04, 0.08)
+    for f in ("sigma_x", "sigma_y", "zeta_x", "zeta_y"):
+        assert getattr(a, f) == pytest.approx(getattr(b, f), rel=1e-4, abs=1e-9)
+    # T scales like kappa^(-1/2) there.
+    assert a.period / b.period == pytest.approx(1e-44, rel=1e-6)

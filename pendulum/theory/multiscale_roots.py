@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from .inputs import kappa_value, plain
+from .inputs import kappa_value, plain, real
 
 __all__ = ["NoPhysicalRoot", "amplitudes", "amplitude_roots", "check_release"]
 
@@ -28,18 +28,10 @@ class NoPhysicalRoot(ValueError):
 
 
 def check_release(kappa, x0, y0):
+    """``(kappa, x0, y0)`` as floats, or ``ValueError`` naming the parameter, value and range."""
     kappa = kappa_value(kappa)
-    for name, v in (("x0", x0), ("y0", y0)):
-        try:
-            ok = np.ndim(v) == 0 and math.isfinite(float(v))
-        except (TypeError, ValueError):
-            ok = False
-        if not ok:
-            raise ValueError(
-                f"{name} must be a finite real number with x0**2 + y0**2 < 1 "
-                f"(units of the string length l); got {plain(v)}"
-            )
-    x0, y0 = float(x0), float(y0)
+    valid = "a finite real number with x0**2 + y0**2 < 1 (units of the string length l)"
+    x0, y0 = real("x0", x0, valid), real("y0", y0, valid)
     if x0 * x0 + y0 * y0 >= 1:
         raise ValueError(
             "the release point must lie within one string length of the axis: "

@@ -1,4 +1,4 @@
-"""The resonant slow flow: 1:1 internal resonance with detuning κ/2.
+"""The resonant slow flow: 1:1 internal resonance with detuning κ/2, in closed form.
 
 The paper's multiple-scales solution treats the x and y oscillations as
 *non-resonant*. Its denominators ``2b² − a² − 4κ`` and ``2a² − b² + 4κ``
@@ -7,48 +7,74 @@ small κ they are in 1:1 resonance, and the right theory averages over the
 fast phase with both oscillators at the same carrier frequency.
 
 Write ``x = Re(A e^{it})``, ``y = Re(B e^{it})`` with slowly varying complex
-amplitudes. Averaging ``eq:simplified equations`` at cubic order gives
+amplitudes. Averaging a model's equations at cubic order
+(:mod:`pendulum.theory.slowflow_derivation`) gives
 
-    dA/dt = −(i/4) [2κ A + |A|² A + Ā B²]
-    dB/dt = −(i/4) [|B|² B + B̄ A²]
+    dA/dt = −i [δ A + s |A|² A + c |B|² A + g Ā B²]
+    dB/dt = −i [s |B|² B + c |A|² B + g B̄ A²]
 
-(the cross terms ``|B|² A`` cancel, which is why the paper's σ_x has no b²).
-Here ``κ/2`` is the first-order value of the linear detuning
-``δ = 1 − sqrt(1 − κ)`` between the radial and azimuthal frequencies. The
-code uses the exact ``δ`` (that is, ``κ`` below is replaced by ``2δ``): it
-costs nothing and removes an ``O(κ²)`` error of about ``κ/4`` relative in T.
-With ``p = |A|²``, ``q = |B|²``, ``ψ = 2(arg B − arg A)`` this is a
-one-degree-of-freedom Hamiltonian system,
+with, for the reduced model (the paraboloid of the paper's Eq. (18),
+``eq:simplified equations``), ``(s, c, g) = (1/4, 0, 1/4)`` (the cross terms
+``|B|² A`` cancel, which is why the paper's σ_x has no b²), and for the
+``sphere`` model ``(1/16, −1/8, 3/16)``. Averaging gives ``δ = κ/2``; the
+code uses the exact linear detuning ``δ = 1 − sqrt(1 − κ)`` between the two
+linear frequencies: it costs nothing and removes an ``O(κ²)`` error of about
+``κ/4`` relative in T.
 
-    H = κ p − ½ p q (1 − cos ψ),   dψ/dt = ∂H/∂p,   dp/dt = −∂H/∂ψ,
+With ``p = |A|²``, ``q = |B|²``, ``ψ = 2(arg B − arg A)`` and ``N = p + q``
+conserved, this is a one-degree-of-freedom Hamiltonian system; since
+``s − c = g`` for both models,
 
-with ``N = p + q`` conserved. Released from rest, ``A(0) = x0``,
-``B(0) = y0``, ``ψ(0) = 0`` and ``H = κ p0``. Then
-``dp/dt = sqrt(κ (p − p0)(p1 − p)(p − p2))`` with ``p1, p2`` the roots of
-``p² − (N − κ) p − κ p0 = 0``, and the modulation period is the complete
-elliptic integral
+    K = δ p − g p q (1 − cos ψ).
 
-    T = 4 K(m) / sqrt(κ (p1 − p2)),   m = (p1 − p0) / (p1 − p2).
+Released from rest, ``A(0) = x0``, ``B(0) = y0``, ``ψ(0) = 0`` and
+``K = δ p0``. Then ``(dp/dt)² = 8 g δ (p − p0)(p1 − p)(p − p2)`` with
+``p1 > p0 > 0 > p2`` the roots of ``p² − (N − k) p − k p0 = 0``,
+``k = δ/(2g)``, and
 
-For ``N ≪ κ`` this reduces to the paper's ``T = 4π/(a² − b² + 2κ)``
-(``eq:T``); as ``κ → 0`` it grows without bound, as the numerics do, where
-the paper's formula stays finite.
+    p(t) = p1 − (p1 − p0) sn²(w | m),   w = ν (t − T/2),   ν = sqrt(2 g δ (p1 − p2)),
+    T = 2 K(m) / ν,   m = (p1 − p0) / (p1 − p2)
+
+(``sn`` a Jacobi elliptic function, ``K`` the complete elliptic integral of
+the first kind). The phases follow in closed form too:
+``d(arg A)/dt = −(s N + δ p0 / p)``, whose integral is an elliptic integral
+of the third kind, and ``B e^{−i arg A} = ±sqrt((p1 − p)(p − p2)/p) +
+i sqrt(k (p − p0)/p)`` (sign ``+`` in the first half of each period). So
+every quantity is evaluated at a fixed cost, whatever κ: nothing is
+integrated over the period, which grows like ``κ^(−1/2)`` as κ → 0.
+
+For ``N ≪ κ`` the reduced model's ``T`` reduces to the paper's
+``T = 4π/(a² − b² + 2κ)`` (Eq. (40), ``eq:T``); as ``κ → 0`` it grows without
+bound, as the numerics do, where the paper's formula stays finite. The
+sphere's reduced Hamiltonian is ``3/4`` of the paraboloid's with the detuning
+scaled by ``4/3``, so its period is ``(4/3)`` times the paraboloid's at
+detuning ``4δ/3``.
+
+This module holds numbers only (no SymPy). :data:`COEFFICIENTS` is the
+result of :func:`pendulum.theory.slowflow_derivation.coefficients`; the tests
+re-derive it from the models' Lagrangians.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
-from ..params import check_finite, check_kappa
 from ..records import Modulation, Trajectory
+from .inputs import kappa_value, plain, real
 
 __all__ = [
+    "MODELS",
+    "COEFFICIENTS",
+    "Coefficients",
+    "Orbit",
     "detuning",
     "rhs",
     "hamiltonian",
     "period",
+    "orbit",
     "solve",
     "trajectory",
     "predict",
@@ -60,109 +86,345 @@ __all__ = [
 #: Samples per modulation period for the Fourier coefficients of A(t), B(t).
 N_SAMPLES = 2048
 
+#: Models the slow flow is derived for.
+MODELS = ("reduced", "sphere")
+
+#: Smallest ``1 − m`` (elliptic parameter) evaluated: closer to the separatrix
+#: (a release within about 1e-7 of the y axis, relative) double precision
+#: cannot resolve the orbit.
+_M1_MIN = 1e-14
+
+
+@dataclass(frozen=True)
+class Coefficients:
+    """Cubic coefficients of the averaged equations (see the module docstring).
+
+    ``dA/dt = −i [δ A + self |A|² A + cross |B|² A + coupling Ā B²]``.
+    """
+
+    model: str
+    self_phase: float
+    cross_phase: float
+    coupling: float
+
+    def __post_init__(self):
+        if not math.isclose(self.self_phase - self.cross_phase, self.coupling, rel_tol=1e-15):
+            raise ValueError("the closed form needs self_phase - cross_phase == coupling")
+
+
+#: The averaged equations' coefficients of each model, as derived by
+#: :func:`pendulum.theory.slowflow_derivation.coefficients` (exact rationals).
+COEFFICIENTS = {
+    "reduced": Coefficients("reduced", 1 / 4, 0.0, 1 / 4),
+    "sphere": Coefficients("sphere", 1 / 16, -1 / 8, 3 / 16),
+}
+
+_SOURCE = {"reduced": "slowflow", "sphere": "slowflow-sphere"}
+
+
+def _coefficients(model) -> Coefficients:
+    try:
+        return COEFFICIENTS[model]
+    except (KeyError, TypeError):
+        valid = ", ".join(map(repr, MODELS))
+        raise ValueError(f"model must be one of {valid}; got {plain(model)}") from None
+
 
 def _check(kappa, x0, y0):
-    kappa = check_kappa(kappa)
-    x0, y0 = check_finite("x0", x0), check_finite("y0", y0)
+    kappa = kappa_value(kappa)
+    valid = "a finite real number with x0**2 + y0**2 < 0.25 (units of the string length)"
+    x0, y0 = real("x0", x0, valid), real("y0", y0, valid)
     if x0 * x0 + y0 * y0 >= 0.25:
         raise ValueError(
             "the slow flow is a weakly nonlinear (small-amplitude) theory: it needs "
-            f"x0**2 + y0**2 < 0.25; got x0={x0!r}, y0={y0!r}"
+            f"x0**2 + y0**2 < 0.25; got x0={plain(x0)}, y0={plain(y0)}"
         )
+    if 0 < kappa < 2.3e-308:
+        raise ValueError(
+            f"kappa = {plain(kappa)} is below the smallest normal double (2.2e-308): its "
+            "modulation period (about 1e154 or more) is not computable; use kappa = 0 "
+            "(no modulation) or kappa >= 2.3e-308"
+        )
+    for name, v in (("x0", x0), ("y0", y0)):
+        if v != 0 and v * v < 2.3e-308:  # the square underflows (subnormal or zero)
+            raise ValueError(
+                f"{name} = {plain(v)} is too small for double precision: {name}**2 underflows. "
+                f"Use {name} = 0 for a release on an axis, or |{name}| >= 1.5e-154"
+            )
     return kappa, x0, y0
 
 
 def detuning(kappa: float) -> float:
-    """Linear detuning ``δ = 1 − sqrt(1 − κ) = κ/2 + κ²/8 + …``."""
-    kappa = check_kappa(kappa)
-    return 1 - math.sqrt(1 - kappa)
+    """Linear detuning ``δ = 1 − sqrt(1 − κ) = κ/2 + κ²/8 + …``.
+
+    Evaluated as ``κ / (1 + sqrt(1 − κ))``, accurate for tiny κ.
+    """
+    kappa = kappa_value(kappa)
+    return kappa / (1 + math.sqrt(1 - kappa))
 
 
-def rhs(A: complex, B: complex, delta: float) -> tuple[complex, complex]:
+def rhs(A: complex, B: complex, delta: float, *, model: str = "reduced"):
     """Right-hand side ``(dA/dt, dB/dt)`` of the averaged equations.
 
     ``delta`` is the detuning :func:`detuning` (``κ/2`` to first order).
     """
-    dA = -0.25j * (4 * delta * A + abs(A) ** 2 * A + np.conj(A) * B * B)
-    dB = -0.25j * (abs(B) ** 2 * B + np.conj(B) * A * A)
+    c = _coefficients(model)
+    pa, pb = np.abs(A) ** 2, np.abs(B) ** 2
+    dA = -1j * (
+        (delta + c.self_phase * pa + c.cross_phase * pb) * A + c.coupling * np.conj(A) * B * B
+    )
+    dB = -1j * ((c.self_phase * pb + c.cross_phase * pa) * B + c.coupling * np.conj(B) * A * A)
     return dA, dB
 
 
-def hamiltonian(A, B, delta):
-    """``H = 2δ p − ½ p q (1 − cos ψ)``, written without the phase ψ.
+def hamiltonian(A, B, delta, *, model: str = "reduced"):
+    """``H = 2K = 2δ p − 2g p q (1 − cos ψ)``, written without the phase ψ.
 
-    ``p q cos ψ = Re(Ā² B²)``, so ``H = 2δ|A|² − ½(|A|²|B|² − Re(Ā² B²))``.
+    ``p q cos ψ = Re(Ā² B²)``, so ``H = 2δ|A|² − 2g(|A|²|B|² − Re(Ā² B²))``
+    (for the reduced model ``2g = 1/2``). Conserved by :func:`rhs`.
     """
+    g = _coefficients(model).coupling
     A, B = np.asarray(A), np.asarray(B)
     p, q = np.abs(A) ** 2, np.abs(B) ** 2
-    return 2 * delta * p - 0.5 * (p * q - np.real(np.conj(A) ** 2 * B**2))
+    return 2 * delta * p - 2 * g * (p * q - np.real(np.conj(A) ** 2 * B**2))
 
 
-def _roots(kappa, p0, N):
-    disc = math.sqrt((N - kappa) ** 2 + 4 * kappa * p0)
-    return ((N - kappa) + disc) / 2, ((N - kappa) - disc) / 2
+@dataclass(frozen=True)
+class Orbit:
+    """The slow flow's orbit for a release from rest, in closed form.
+
+    Attributes
+    ----------
+    kappa, x0, y0 : float
+        The release.
+    model : str
+        ``"reduced"`` or ``"sphere"``.
+    delta : float
+        Linear detuning (:func:`detuning`).
+    N : float
+        ``|A|² + |B|²``, conserved.
+    p0, p1, p2 : float
+        ``|A(0)|² = x0²`` and the other two roots of the cubic
+        ``(dp/dt)² = 8 g δ (p − p0)(p1 − p)(p − p2)``.
+    dp : float
+        ``p1 − p0``, the exchange of ``|A|²`` (kept apart: it can be far below
+        the round-off of ``p1``).
+    m, m1 : float
+        Elliptic parameter ``m = (p1 − p0)/(p1 − p2)`` and ``1 − m``.
+    nu : float
+        ``dw/dt = sqrt(2 g δ (p1 − p2))``.
+    K : float
+        ``K(m)``.
+    period : float
+        Modulation period ``T = 2K/ν``.
+    omega_a, omega_b : float
+        Mean rotation rates of ``arg A`` and ``arg B`` (``ω_b = ω_a + π/T``).
+    """
+
+    kappa: float
+    x0: float
+    y0: float
+    model: str
+    delta: float
+    N: float
+    p0: float
+    p1: float
+    p2: float
+    dp: float
+    m: float
+    m1: float
+    nu: float
+    K: float
+    period: float
+    omega_a: float
+    omega_b: float
+    _pi_complete: float
+    _coef: Coefficients
+
+    def _half(self, w):
+        """``p, sn, cn, dn`` and ``∫ dw/(1 − n sn²)`` from ``w = −K`` for ``|w| <= K``."""
+        from scipy.special import ellipj, elliprf, elliprj
+
+        sn, cn, dn, _ = ellipj(w, self.m)
+        cn = np.abs(cn)  # cn >= 0 on [-K, K]; guards round-off at the ends
+        dp = self.dp
+        p = self.p0 + dp * cn * cn  # = p1 - dp sn^2, written so it stays >= p0
+        n = dp / self.p1
+        s2, c2, d2 = sn * sn, cn * cn, dn * dn
+        # Carlson: Pi(n; phi | m) = s RF(c^2, d^2, 1) + (n/3) s^3 RJ(c^2, d^2, 1, 1 - n s^2)
+        pi = sn * elliprf(c2, d2, 1.0) + n / 3 * sn * s2 * elliprj(c2, d2, 1.0, p / self.p1)
+        return p, sn, cn, dn, pi + self._pi_complete
+
+    def rotating_amplitudes(self, t) -> tuple[np.ndarray, np.ndarray]:
+        """``A(t) e^{−iω_a t}`` and ``B(t) e^{−iω_b t}``: periodic with period ``T``.
+
+        Computed without the mean rotation, which at tiny κ amounts to a huge
+        phase (``ω_a T`` grows like ``κ^(−1/2)``); the periodic parts stay exact.
+        """
+        t = np.asarray(t, dtype=float)
+        T = self.period
+        j = np.floor(t / T)
+        tau = t - j * T
+        w = np.clip(self.nu * (tau - T / 2), -self.K, self.K)
+        p, sn, cn, dn, pi = self._half(w)
+        c = self._coef
+        # arg A - omega_a t = -delta p0 (int_0^t dt/p - t <1/p>), with
+        # int_0^tau dt/p = pi / (nu p1) and <1/p> = 2 Pi(n|m) / (nu p1 T).
+        periodic = (pi - 2 * self._pi_complete * tau / T) / (self.nu * self.p1)
+        ea = np.exp(-1j * self.delta * self.p0 * periodic)
+        k = self.delta / (2 * c.coupling)
+        dp = self.dp
+        # B e^{-i arg A} = sqrt(q) e^{i psi/2}: real part sqrt((p1 - p)(p - p2)/p), positive
+        # in the first half period, imaginary part sqrt(k (p - p0)/p) >= 0; it changes
+        # sign from one period to the next, which e^{-i pi t/T} undoes.
+        re = -sn * dn * np.sqrt(dp * (self.p1 - self.p2) / p)
+        im = cn * np.sqrt(k * dp / p)
+        eb = ea * np.exp(-1j * math.pi * tau / T)
+        return np.sqrt(p) * ea, (re + 1j * im) * eb
+
+    def amplitudes(self, t) -> tuple[np.ndarray, np.ndarray]:
+        """``A(t)`` and ``B(t)`` at the times ``t`` (any real times), in closed form."""
+        t = np.asarray(t, dtype=float)
+        ra, rb = self.rotating_amplitudes(t)
+        return ra * np.exp(1j * self.omega_a * t), rb * np.exp(1j * self.omega_b * t)
 
 
-def period(kappa: float, x0: float, y0: float) -> float | None:
-    """Modulation period ``T`` of the slow flow (complete elliptic integral).
+def orbit(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Orbit:
+    """The closed-form :class:`Orbit` of the slow flow released from rest at ``(x0, y0)``.
+
+    Needs ``kappa > 0`` and ``x0 y0 != 0`` (otherwise there is no modulation;
+    :func:`predict` handles those cases).
+
+    Raises
+    ------
+    ValueError
+        For invalid input, for ``kappa = 0`` or a release on an axis, and for a
+        release so close to the y axis that double precision cannot resolve
+        its orbit (the message gives the smallest usable ``|x0|``).
+    """
+    from scipy.special import ellipkm1, elliprf, elliprj
+
+    coef = _coefficients(model)
+    kappa, x0, y0 = _check(kappa, x0, y0)
+    if kappa == 0 or x0 == 0 or y0 == 0:
+        raise ValueError(
+            "the slow flow has no modulation orbit at kappa = 0 or for a release on an axis; "
+            f"got kappa={plain(kappa)}, x0={plain(x0)}, y0={plain(y0)}"
+        )
+    delta = detuning(kappa)
+    g = coef.coupling
+    k = delta / (2 * g)
+    p0, q0 = x0 * x0, y0 * y0
+    N = p0 + q0
+    # Roots of p^2 - (N - k) p - k p0 = 0 without cancellation (p1 p2 = -k p0).
+    disc = math.sqrt((N - k) ** 2 + 4 * k * p0)
+    if N >= k:
+        p1 = ((N - k) + disc) / 2
+        p2 = -k * p0 / p1
+    else:
+        p2 = ((N - k) - disc) / 2
+        p1 = -k * p0 / p2
+    dp = q0 * p1 / (p1 + k)  # p1 - p0, from (p0 - p1)(p0 - p2) = -p0 q0
+    p1 = p0 + dp
+    spread = dp + (p0 - p2)  # p1 - p2
+    m1 = (p0 - p2) / spread
+    m = dp / spread
+    if m1 < _M1_MIN:
+        x0_min = math.sqrt(_M1_MIN * q0 * q0 / (q0 + k))
+        raise ValueError(
+            f"the release x0={plain(x0)}, y0={plain(y0)} is too close to the y axis for the "
+            "slow flow in double precision (its period grows like log(1/|x0|) and the "
+            f"elliptic parameter 1 - m = {m1:.3g} is below {_M1_MIN:g}); use "
+            f"|x0| >= {x0_min:.2g}, or x0 = 0 for a release on the axis (no modulation)"
+        )
+    nu = math.sqrt(2 * g * spread) * math.sqrt(delta)  # no underflow at tiny delta
+    K = float(ellipkm1(m1))
+    T = 2 * K / nu
+    n = dp / p1
+    pi_c = float(elliprf(0.0, m1, 1.0) + n / 3 * elliprj(0.0, m1, 1.0, p0 / p1))
+    omega_a = -coef.self_phase * N - delta * p0 * (2 * pi_c / (nu * p1)) / T
+    return Orbit(
+        kappa=kappa,
+        x0=x0,
+        y0=y0,
+        model=model,
+        delta=delta,
+        N=N,
+        p0=p0,
+        p1=p1,
+        p2=p2,
+        dp=dp,
+        m=m,
+        m1=m1,
+        nu=nu,
+        K=K,
+        period=T,
+        omega_a=omega_a,
+        omega_b=omega_a + math.pi / T,
+        _pi_complete=pi_c,
+        _coef=coef,
+    )
+
+
+def period(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> float | None:
+    """Modulation period ``T = 2K(m)/ν`` of the slow flow (complete elliptic integral).
 
     Returns ``None`` when there is no modulation: ``kappa = 0`` (the motion
     stays planar) or a release on an axis (``x0 = 0`` or ``y0 = 0``).
+    Fixed cost for every κ.
     """
-    from scipy.special import ellipk
-
+    _coefficients(model)
     kappa, x0, y0 = _check(kappa, x0, y0)
     if kappa == 0 or x0 == 0 or y0 == 0:
         return None
-    k2 = 2 * detuning(kappa)
-    p0, N = x0 * x0, x0 * x0 + y0 * y0
-    p1, p2 = _roots(k2, p0, N)
-    m = (p1 - p0) / (p1 - p2)
-    return float(4 * ellipk(m) / math.sqrt(k2 * (p1 - p2)))
+    return orbit(kappa, x0, y0, model=model).period
 
 
-def solve(kappa: float, x0: float, y0: float, t) -> tuple[np.ndarray, np.ndarray]:
-    """Integrate the slow flow from release at rest; return ``A(t), B(t)``.
+def solve(kappa: float, x0: float, y0: float, t, *, model: str = "reduced"):
+    """The slow flow from release at rest: ``A(t), B(t)`` at the times ``t``.
 
-    Uses ``solve_ivp`` (DOP853, rtol 1e-12) on the four real components.
+    Closed form (:meth:`Orbit.amplitudes`); at ``kappa = 0`` or on an axis the
+    amplitudes only rotate. ``t`` is a non-empty increasing 1-D array of
+    times ``>= 0``.
     """
-    from scipy.integrate import solve_ivp
-
+    coef = _coefficients(model)
     kappa, x0, y0 = _check(kappa, x0, y0)
     t = np.asarray(t, dtype=float)
-    if t.ndim != 1 or len(t) < 1 or t[0] < 0 or np.any(np.diff(t) <= 0):
-        raise ValueError("t must be a non-empty increasing 1-D array of times >= 0")
+    if t.ndim != 1 or len(t) < 1 or not np.all(np.isfinite(t)) or t[0] < 0:
+        raise ValueError("t must be a non-empty increasing 1-D array of finite times >= 0")
+    if np.any(np.diff(t) <= 0):
+        raise ValueError("t must be a non-empty increasing 1-D array of finite times >= 0")
+    if kappa == 0 or x0 == 0 or y0 == 0:
+        delta = detuning(kappa)
+        p0, q0 = x0 * x0, y0 * y0
+        # No exchange: |A|, |B| constant, psi stays 0 (or one amplitude is zero).
+        wa = -(delta + coef.self_phase * p0 + (coef.cross_phase + coef.coupling) * q0)
+        wb = -(coef.self_phase * q0 + (coef.cross_phase + coef.coupling) * p0)
+        if x0 == 0 or y0 == 0:
+            wa = -(delta + coef.self_phase * p0 + coef.cross_phase * q0)
+            wb = -(coef.self_phase * q0 + coef.cross_phase * p0)
+        return x0 * np.exp(1j * wa * t), y0 * np.exp(1j * wb * t)
+    return orbit(kappa, x0, y0, model=model).amplitudes(t)
 
-    delta = detuning(kappa)
 
-    def f(_, s):
-        dA, dB = rhs(s[0] + 1j * s[1], s[2] + 1j * s[3], delta)
-        return [dA.real, dA.imag, dB.real, dB.imag]
-
-    t_span = (0.0, float(t[-1]) if t[-1] > 0 else 1.0)
-    sol = solve_ivp(f, t_span, [x0, 0.0, y0, 0.0], "DOP853", t_eval=t, rtol=1e-12, atol=1e-15)
-    if sol.status != 0:  # pragma: no cover - smooth, bounded flow
-        raise RuntimeError(f"slow-flow integration failed: {sol.message}")
-    return sol.y[0] + 1j * sol.y[1], sol.y[2] + 1j * sol.y[3]
-
-
-def trajectory(kappa: float, x0: float, y0: float, t) -> tuple[np.ndarray, np.ndarray]:
+def trajectory(kappa: float, x0: float, y0: float, t, *, model: str = "reduced"):
     """The slow-flow approximation ``x = Re(A e^{it})``, ``y = Re(B e^{it})``."""
     t = np.asarray(t, dtype=float)
-    A, B = solve(kappa, x0, y0, t)
+    A, B = solve(kappa, x0, y0, t, model=model)
     phase = np.exp(1j * t)
     return np.real(A * phase), np.real(B * phase)
 
 
-def predict(kappa: float, x0: float, y0: float) -> Modulation:
+def predict(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Modulation:
     """The slow flow's prediction of every :class:`Modulation` field.
 
     ``T`` is the elliptic-integral period. Over one period the amplitudes are
-    ``A(t) = e^{iΩ_A t} Σ_k c_k e^{2πikt/T}`` (likewise ``B``), so the x
-    spectrum has lines at ``1 + Ω_A + 2πk/T``. The strongest is σ_x, the
+    ``A(t) = e^{iω_a t} Σ_k c_k e^{2πikt/T}`` (likewise ``B``), so the x
+    spectrum has lines at ``1 + ω_a + 2πk/T``. The strongest is σ_x, the
     next at ``2σ_y − σ_x`` is σ_x′, and ζ_x is their signed amplitude ratio,
     exactly as :func:`pendulum.modulation` reads them off a simulation.
-    ``Δσ = π/T`` holds exactly in the slow flow.
+    ``Δσ = π/T`` holds exactly in the slow flow. The coefficients come from
+    :data:`N_SAMPLES` samples of the closed-form orbit: fixed cost for every κ.
 
     Parameters
     ----------
@@ -170,75 +432,84 @@ def predict(kappa: float, x0: float, y0: float) -> Modulation:
         ``0 <= kappa < 1``.
     x0, y0 : float
         Release point, ``x0**2 + y0**2 < 0.25``.
+    model : {"reduced", "sphere"}
+        The model averaged: the paraboloid of the paper's Eq. (18) or the bob
+        on a sphere (the ``sphere`` model of :func:`pendulum.simulate`).
 
     Returns
     -------
     Modulation
-        ``source="slowflow"``. With ``kappa = 0`` there is no modulation:
-        ``period`` is ``None``, ``delta_sigma`` 0 and ζ 0, as in the numerics.
+        ``source="slowflow"`` (``"slowflow-sphere"`` for the sphere). With
+        ``kappa = 0`` there is no modulation: ``period`` is ``None``,
+        ``delta_sigma`` 0 and ζ 0, as in the numerics.
     """
+    coef = _coefficients(model)
     kappa, x0, y0 = _check(kappa, x0, y0)
-    meta = {"kappa": kappa, "x0": x0, "y0": y0}
+    source = _SOURCE[model]
+    meta = {"kappa": kappa, "x0": x0, "y0": y0, "model": model}
     if x0 == 0 and y0 == 0:
         raise ValueError("x0 and y0 are both zero: the bob never moves")
+    delta = detuning(kappa)
     if x0 == 0 or y0 == 0:  # a swing along one axis: no modulation
-        s = 1 - (kappa / 2 if y0 == 0 else 0) - (x0 * x0 + y0 * y0) / 4
+        p0, q0 = x0 * x0, y0 * y0
+        sx = 1 - delta - coef.self_phase * p0
+        sy = 1 - coef.self_phase * q0
         return Modulation(
-            sigma_x=s if x0 else None, sigma_x_side=None, sigma_y=s if y0 else None,
+            sigma_x=sx if x0 else None, sigma_x_side=None, sigma_y=sy if y0 else None,
             sigma_y_side=None, delta_sigma=None, zeta_x=0.0 if x0 else None,
-            zeta_y=0.0 if y0 else None, period=None, source="slowflow", meta=meta,
+            zeta_y=0.0 if y0 else None, period=None, source=source, meta=meta,
         )  # fmt: skip
-    p0, q0 = x0 * x0, y0 * y0
-    if kappa == 0:  # H = 0 keeps psi = 0: planar, p and q constant
-        s = 1 - (p0 + q0) / 4  # alpha' = beta' = -(p + q)/4
-        return Modulation(s, None, s, None, 0.0, 0.0, 0.0, None, source="slowflow", meta=meta)
-    T = period(kappa, x0, y0)
+    if kappa == 0:  # K = 0 keeps psi = 0: planar, p and q constant
+        s = 1 - coef.self_phase * (x0 * x0 + y0 * y0)
+        return Modulation(
+            sigma_x=s, sigma_x_side=None, sigma_y=s, sigma_y_side=None, delta_sigma=0.0,
+            zeta_x=0.0, zeta_y=0.0, period=None, source=source, meta=meta,
+        )  # fmt: skip
+    orb = orbit(kappa, x0, y0, model=model)
+    T = orb.period
     t = np.arange(N_SAMPLES) * (T / N_SAMPLES)
-    A, B = solve(kappa, x0, y0, t)
-    p = np.abs(A) ** 2
-    q_cos = np.real(np.conj(A) ** 2 * B**2) / p  # q cos(psi); p >= p0 > 0
-    omega_a = -0.25 * (4 * detuning(kappa) + np.mean(p) + np.mean(q_cos))
+    ra, rb = orb.rotating_amplitudes(t)
+    omega_a, omega_b = orb.omega_a, orb.omega_b
     omega_m = 2 * math.pi / T
-    omega_b = omega_a + omega_m / 2  # <psi'>/2 = pi/T
-    ca = np.fft.fft(A * np.exp(-1j * omega_a * t)) / N_SAMPLES
-    cb = np.fft.fft(B * np.exp(-1j * omega_b * t)) / N_SAMPLES
+    ca = np.fft.fft(ra) / N_SAMPLES
+    cb = np.fft.fft(rb) / N_SAMPLES
     k = np.fft.fftfreq(N_SAMPLES, d=1.0 / N_SAMPLES).astype(int)
-    ka, kb = k[np.argmax(np.abs(ca))], k[np.argmax(np.abs(cb))]
+    ka, kb = int(k[np.argmax(np.abs(ca))]), int(k[np.argmax(np.abs(cb))])
     sx = 1 + omega_a + ka * omega_m
     sy = 1 + omega_b + kb * omega_m
-    ds = sy - sx
-
-    def coef(c, kk):
-        return c[kk % N_SAMPLES]
+    # Side lines at 2 sigma_y - sigma_x = sigma_x + 2 ds and 2 sigma_x - sigma_y;
+    # 2 ds / omega_m = 1 + 2 (kb - ka) exactly.
+    shift = 1 + 2 * (kb - ka)
 
     def signed(c, side, main):
-        r = coef(c, side) / coef(c, main)
+        r = c[side % N_SAMPLES] / c[main % N_SAMPLES]
         return float(np.sign(r.real) * abs(r)) if r.real != 0 else float(abs(r))
 
-    # Side lines at 2 sigma_y - sigma_x = sigma_x + 2 ds and 2 sigma_x - sigma_y.
-    kx_side = ka + int(round(2 * ds / omega_m))
-    ky_side = kb - int(round(2 * ds / omega_m))
     meta.update(
         omega_a=float(omega_a), omega_b=float(omega_b), coefficients_a=ca, coefficients_b=cb
     )
+    ds = (omega_b - omega_a) + (kb - ka) * omega_m
     return Modulation(
         sigma_x=float(sx),
-        sigma_x_side=float(1 + omega_a + kx_side * omega_m),
+        sigma_x_side=float(sx + shift * omega_m),
         sigma_y=float(sy),
-        sigma_y_side=float(1 + omega_b + ky_side * omega_m),
+        sigma_y_side=float(sy - shift * omega_m),
         delta_sigma=float(ds),
-        zeta_x=signed(ca, kx_side, ka),
-        zeta_y=signed(cb, ky_side, kb),
+        zeta_x=signed(ca, ka + shift, ka),
+        zeta_y=signed(cb, kb - shift, kb),
         period=float(math.pi / abs(ds)),
-        source="slowflow",
+        source=source,
         meta=meta,
     )
 
 
-def validity(kappa, x0, y0) -> str | None:
+def validity(kappa, x0, y0, *, model: str = "reduced") -> str | None:
     """``None`` when :func:`predict` has an answer at this release, else the short reason."""
     try:
+        _coefficients(model)
         kappa, x0, y0 = _check(kappa, x0, y0)
+        if kappa > 0 and x0 != 0 and y0 != 0:
+            orbit(kappa, x0, y0, model=model)
     except ValueError as exc:
         return f"invalid input: {exc}"
     if x0 == 0 and y0 == 0:
@@ -246,17 +517,19 @@ def validity(kappa, x0, y0) -> str | None:
     return None
 
 
-def theory_trajectory(kappa, x0, y0, t) -> Trajectory:
-    """:func:`trajectory` as a :class:`~pendulum.records.Trajectory` (``model="slowflow"``).
+def theory_trajectory(kappa, x0, y0, t, *, model: str = "reduced") -> Trajectory:
+    """:func:`trajectory` as a :class:`~pendulum.records.Trajectory`.
 
-    The velocities are the time derivatives of ``x = Re(A e^{it})``,
-    ``y = Re(B e^{it})``: ``vx = Re((i A + dA/dt) e^{it})``, likewise ``vy``.
-    This is what ``pendulum.theory.get("slowflow").trajectory`` returns.
+    ``model`` of the record is the theory's registry name (``"slowflow"`` or
+    ``"slowflow-sphere"``). The velocities are the time derivatives of
+    ``x = Re(A e^{it})``, ``y = Re(B e^{it})``: ``vx = Re((i A + dA/dt) e^{it})``,
+    likewise ``vy``. This is what ``pendulum.theory.get("slowflow").trajectory``
+    returns.
     """
     kappa, x0, y0 = _check(kappa, x0, y0)
     t = np.asarray(t, dtype=float)
-    A, B = solve(kappa, x0, y0, t)
-    dA, dB = rhs(A, B, detuning(kappa))
+    A, B = solve(kappa, x0, y0, t, model=model)
+    dA, dB = rhs(A, B, detuning(kappa), model=model)
     phase = np.exp(1j * t)
     return Trajectory(
         t=t,
@@ -266,7 +539,7 @@ def theory_trajectory(kappa, x0, y0, t) -> Trajectory:
         vy=np.real((1j * B + dB) * phase),
         X=None,
         vX=None,
-        model="slowflow",
+        model=_SOURCE[model],
         kappa=kappa,
         gamma=math.nan,
         x0=x0,
