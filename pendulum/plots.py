@@ -919,7 +919,17 @@ def deviation(
 
 # -------------------------------------------------------------------- sweeps
 @_styled
-def sweep(table, quantity: str, ax=None, absolute: bool = False, sources=None, logy=False):
+def sweep(
+    table,
+    quantity: str,
+    ax=None,
+    absolute: bool = False,
+    sources=None,
+    logy: bool = False,
+    logx: bool = False,
+    curves: dict | None = None,
+    guide: tuple | None = None,
+):
     """One quantity of a sweep: numerics as markers, theories as lines.
 
     Parameters
@@ -932,8 +942,15 @@ def sweep(table, quantity: str, ax=None, absolute: bool = False, sources=None, l
         Plot ``|quantity|`` (e.g. ζ_x, which is negative for these releases).
     sources : sequence of str, optional
         Default all sources of the table.
-    logy : bool
-        Logarithmic ordinate.
+    logy, logx : bool
+        Logarithmic ordinate, abscissa.
+    curves : dict of str to (array_like, sequence of Modulation or None), optional
+        A theory evaluated on a fine grid of the swept parameter, by source:
+        ``{"multiscale": (values, records)}``. Its line is drawn from these
+        records instead of from the sweep points, so it does not kink between
+        them; ``None`` records (no prediction there) leave a gap.
+    guide : (array_like, array_like, str), optional
+        A reference line ``(x, y, label)``, e.g. a power law, drawn dotted.
 
     Returns
     -------
@@ -941,27 +958,58 @@ def sweep(table, quantity: str, ax=None, absolute: bool = False, sources=None, l
     """
     fig, ax = _ax(ax, figsize=(4.6, 3.2))
     sources = table.sources if sources is None else sources
+    curves = curves or {}
     x = table.values
     for src in sources:
-        y = table.get(quantity, src)
+        if src == "numerics":
+            continue
+        if src in curves:
+            xs, recs = curves[src]
+            xs = np.asarray(xs, dtype=float)
+            y = np.array(
+                [
+                    np.nan if m is None or getattr(m, quantity) is None else getattr(m, quantity)
+                    for m in recs
+                ],
+                dtype=float,
+            )
+        else:
+            xs, y = x, table.get(quantity, src)
         if absolute:
             y = np.abs(y)
-        if src == "numerics":
-            ax.plot(x, y, "o", color=COLORS["numerics"], mfc="none", mew=1.1, label="numerics")
-        else:
-            ax.plot(
-                x,
-                y,
-                _MARKERS.get(src, "-."),
-                color=COLORS.get(src, PALETTE["purple"]),
-                lw=1.6,
-                label=_SOURCE_LABEL.get(src, src),
-            )
+        ax.plot(
+            xs,
+            y,
+            _MARKERS.get(src, "-."),
+            color=COLORS.get(src, PALETTE["purple"]),
+            lw=1.6,
+            label=_SOURCE_LABEL.get(src, src),
+        )
+    if "numerics" in sources:
+        y = table.get(quantity, "numerics")
+        if absolute:
+            y = np.abs(y)
+        model = _SOURCE_LABEL.get(getattr(table, "model", ""), "")
+        ax.plot(
+            x,
+            y,
+            "o",
+            color=COLORS["numerics"],
+            mfc="none",
+            mew=1.1,
+            zorder=3,
+            label=f"numerics ({model})" if model else "numerics",
+        )
+    if guide is not None:
+        gx, gy, glabel = guide
+        ax.plot(gx, gy, ":", color=PALETTE["black"], lw=1.1, label=glabel)
     ylabel = LABELS.get(quantity, quantity)
     if absolute:
         ylabel = ylabel.replace(r"$\zeta_x$", r"$|\zeta_x|$").replace(r"$\zeta_y$", r"$|\zeta_y|$")
     if logy:
         ax.set_yscale("log")
+    if logx:
+        ax.set_xscale("log")
     ax.set_xlabel(LABELS.get(table.parameter, table.parameter))
     ax.set_ylabel(ylabel)
     ax.legend(loc="best")
@@ -976,16 +1024,23 @@ def sweep_panels(
     axes=None,
     absolute: Sequence[str] = ("zeta_x", "zeta_y"),
     title: str | None = None,
+    curves: dict | None = None,
+    loglog: Sequence[str] = (),
+    guides: dict | None = None,
 ):
     """A grid of :func:`sweep` panels, by default the paper's four.
 
-    ``quantities`` named in ``absolute`` are plotted as magnitudes.
+    ``quantities`` named in ``absolute`` are plotted as magnitudes, those in
+    ``loglog`` on logarithmic axes. ``curves`` (fine-grid theory records, see
+    :func:`sweep`) apply to every panel; ``guides`` maps a quantity to the
+    ``guide`` of its panel.
 
     Returns
     -------
     fig, axes
     """
     n = len(quantities)
+    guides = guides or {}
     if axes is None:
         ncols = 2 if n > 1 else 1
         nrows = math.ceil(n / ncols)
@@ -993,7 +1048,17 @@ def sweep_panels(
     axes = np.atleast_1d(axes).ravel()
     fig = axes[0].figure
     for k, (ax, q) in enumerate(zip(axes, quantities, strict=False)):
-        sweep(table, q, ax=ax, absolute=q in absolute)
+        log = q in loglog
+        sweep(
+            table,
+            q,
+            ax=ax,
+            absolute=q in absolute,
+            curves=curves,
+            logx=log,
+            logy=log,
+            guide=guides.get(q),
+        )
         ax.set_title(f"({chr(97 + k)})", loc="left", fontsize=9)
     for ax in axes[n:]:
         ax.set_visible(False)
@@ -1023,6 +1088,8 @@ def curves(
     logx: bool = False,
     logy: bool = False,
     title: str | None = None,
+    colors: dict | None = None,
+    reference_x=None,
 ):
     """Measured points (markers) against reference curves (lines).
 
@@ -1039,6 +1106,14 @@ def curves(
         Axis labels, with symbol and unit.
     logx, logy : bool
     title : str, optional
+    colors : dict of str to colour, optional
+        Colour of a series by its label, so that a colour keeps one meaning
+        across the book (e.g. the paper's formulas vermillion,
+        :data:`pendulum.labels.SOURCE_COLORS`). Series without one take the
+        colours of a cycle, the k-th line matching the k-th marker series.
+    reference_x : array_like, optional
+        Abscissa of the ``reference`` curves, e.g. a fine grid so that a formula
+        is drawn smooth; default ``x``.
 
     Returns
     -------
@@ -1051,10 +1126,14 @@ def curves(
     marks = ["o", "s", "^", "D", "v"]
     lines = ["-", "--", "-.", ":"]
     cyc = [PALETTE[k] for k in ("blue", "vermillion", "green", "orange", "purple")]
+    colors = colors or {}
+    xr = x if reference_x is None else np.asarray(reference_x, dtype=float)
     for k, (lab, y) in enumerate((measured or {}).items()):
-        ax.plot(x, y, marks[k % 5], color=cyc[k % 5], mfc="none", mew=1.1, label=lab)
+        c = colors.get(lab, cyc[k % 5])
+        ax.plot(x, y, marks[k % 5], color=c, mfc="none", mew=1.1, label=lab, zorder=3)
     for k, (lab, y) in enumerate((reference or {}).items()):
-        ax.plot(x, y, lines[k % 4], color=cyc[k % 5], lw=1.4, label=lab)
+        c = colors.get(lab, cyc[k % 5])
+        ax.plot(xr, y, lines[k % 4], color=c, lw=1.4, label=lab)
     if logx:
         ax.set_xscale("log")
     if logy:
