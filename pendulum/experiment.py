@@ -468,8 +468,10 @@ def _slow_flow(model: str):
         m = parab(1 - (1 - d) ** 2, x0, y0)
         ds = 0.75 * m.delta_sigma
         sy = 1 - detuning(0.0) - (x0 * x0 + y0 * y0) / 16
-        return Modulation(None, None, sy, None, ds, None, None, math.pi / abs(ds),
-                          source="slowflow-sphere")  # fmt: skip
+        return Modulation(
+            sigma_x=None, sigma_x_side=None, sigma_y=sy, sigma_y_side=None, delta_sigma=ds,
+            zeta_x=None, zeta_y=None, period=math.pi / abs(ds), source="slowflow-sphere",
+        )  # fmt: skip
 
     return predict
 
@@ -1105,9 +1107,10 @@ def synthetic_measurement(
         mask = rng.random(len(inner)) >= dropped
         keep = np.concatenate([keep[:1], inner[mask], keep[-1:]])
     kw = {f.name: getattr(full, f.name) for f in fields(full)}
-    for k in ("t", "x", "y", "vx", "vy", "X", "vX"):
-        if kw[k] is not None:
-            kw[k] = kw[k][keep]
+    n_full = len(full.t)
+    for k, v in kw.items():  # every per-sample array: t, x, y, vx, vy, X, vX, ...
+        if isinstance(v, np.ndarray) and v.ndim >= 1 and len(v) == n_full:
+            kw[k] = v[keep]
     truth = Trajectory(**kw)
     c, s = math.cos(rotate), math.sin(rotate)
     xm, ym = truth.x * length, truth.y * length
