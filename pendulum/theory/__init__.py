@@ -4,7 +4,7 @@ Every theory is looked up here, by name, and offers the same four things::
 
     >>> from pendulum import theory
     >>> theory.names()
-    ('multiscale', 'slowflow')
+    ('multiscale', 'slowflow', 'slowflow-sphere')
     >>> t = theory.get("slowflow")
     >>> t.label
     'slow flow'
@@ -19,6 +19,9 @@ Every theory is looked up here, by name, and offers the same four things::
 ``"slowflow"``
     The resonant slow flow of the reduced (paraboloid) model:
     :mod:`pendulum.slowflow`.
+``"slowflow-sphere"``
+    The same averaging for the bob on a sphere (the ``sphere`` model):
+    ``pendulum.slowflow.predict(..., model="sphere")``.
 
 Importing this package is cheap: the theories' modules load on first use,
 and none of the numeric paths imports SymPy.
@@ -119,6 +122,12 @@ class Theory:
 _REGISTRY: dict[str, Theory] = {
     "multiscale": Theory("multiscale", SOURCE_LABELS["multiscale"], "theory.multiscale_formulas"),
     "slowflow": Theory("slowflow", SOURCE_LABELS["slowflow"], "theory.slowflow"),
+    "slowflow-sphere": Theory(
+        "slowflow-sphere",
+        SOURCE_LABELS["slowflow-sphere"],
+        "theory.slowflow",
+        {"model": "sphere"},
+    ),
 }
 
 
