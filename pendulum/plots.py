@@ -347,7 +347,9 @@ def time_series(
         sig = getattr(rec, comp)
         if sig is None:
             raise ValueError(f"component {comp!r} is not in this trajectory ({traj.model!r})")
-        ax.plot(rec.t, sig, color=COLORS.get(comp, PALETTE["green"]), lw=0.6, label=f"${comp}(t)$")
+        # x blue, y orange; any other component (the rod's X) in the numerics' black
+        colour = COLORS.get(comp, COLORS["numerics"])
+        ax.plot(rec.t, sig, color=colour, lw=0.6, label=f"${comp}(t)$")
         ax.set_ylabel(LABELS.get(comp, f"${comp}$ ($l$)"))
         if period is not None:
             for k in range(int(rec.t[0] // period) + 1, int(rec.t[-1] // period) + 1):
@@ -371,6 +373,8 @@ def trajectory(
     title: str | None = None,
     lw: float = 0.5,
     mark_release: bool = True,
+    *,
+    one_swing_in: int | None = None,
 ):
     """The bob's path in the horizontal plane.
 
@@ -385,6 +389,11 @@ def trajectory(
         Line width.
     mark_release : bool
         Mark the release point.
+    one_swing_in : int, optional
+        Draw only one swing (``2π`` time units) in every ``one_swing_in``, evenly spread
+        over the record (keyword-only). Hundreds of swings fill the plot solid; a
+        stroboscopic sample of them shows the shape of the loops, e.g. the ellipses of a
+        drifting Lissajous figure.
 
     Returns
     -------
@@ -394,7 +403,18 @@ def trajectory(
     rec = traj if t_range is None else traj.window(*t_range)
     if label is None:
         label = f"{traj.model} model"
-    ax.plot(rec.x, rec.y, color=color or COLORS["numerics"], lw=lw, label=label, rasterized=True)
+    px, py = rec.x, rec.y
+    if one_swing_in is not None:
+        if isinstance(one_swing_in, bool) or not isinstance(one_swing_in, int) or one_swing_in < 1:
+            raise ValueError(f"one_swing_in must be an integer >= 1; got {one_swing_in!r}")
+        per = max(2, int(round(2 * math.pi / rec.dt)))  # samples per swing
+        starts = range(0, len(rec.t) - per, per * one_swing_in)
+        gap = np.array([np.nan])
+        m = per + per // 16 + 1  # a little over one swing, so that each loop closes
+        px = np.concatenate([np.append(rec.x[i : i + m], gap) for i in starts])
+        py = np.concatenate([np.append(rec.y[i : i + m], gap) for i in starts])
+        label = f"{label}, one swing in {one_swing_in}"
+    ax.plot(px, py, color=color or COLORS["numerics"], lw=lw, label=label, rasterized=True)
     if mark_release:
         ax.plot(  # white with a dark edge: visible on any path colour, no theory's colour
             [rec.x[0]],
@@ -851,16 +871,19 @@ def energy(
     if unit is not None and not (signed and unit > 0):
         raise ValueError(f"unit must be a positive number and needs signed=True; got {unit!r}")
     eps = np.finfo(float).eps
-    for tr, lab in zip(trajs, labels, strict=True):
+    # numerics are black (one meaning per colour); further runs grey, then light blue
+    shades = [COLORS["numerics"], "0.6", PALETTE["sky"], "0.35"]
+    for k, (tr, lab) in enumerate(zip(trajs, labels, strict=True)):
         e = tr.energy()
         rel = (e - e[0]) / abs(e[0])
+        colour = shades[k % len(shades)]
         if signed:
-            ax.plot(tr.t, rel / (unit or 1.0), lw=0.7, label=lab)
+            ax.plot(tr.t, rel / (unit or 1.0), lw=0.7, color=colour, label=lab)
         else:
-            ax.semilogy(tr.t, np.maximum(np.abs(rel), eps / 10), lw=0.7, label=lab)
+            ax.semilogy(tr.t, np.maximum(np.abs(rel), eps / 10), lw=0.7, color=colour, label=lab)
     ax.set_xlabel(LABELS["t"])
     if signed:
-        ax.axhline(0.0, color=PALETTE["black"], lw=0.6)
+        ax.axhline(0.0, color=PALETTE["black"], ls=":", lw=0.8)
         per = "" if unit is None else f" (units of {unit_label or f'{unit:.3g}'})"
         ax.set_ylabel(r"$(E(t)-E(0))\,/\,E(0)$" + per)
     else:
