@@ -916,6 +916,7 @@ def analyse(
         "duration": duration,
         "duration_s": duration / omega_y,
         "t_release": t_release,
+        "since_release_s": shift / omega_y,
         "phase_reference": "release" if t_release is not None else "first frame",
         "n_periods": None if num.period is None else duration / num.period,
         "period_s": None if num.period is None else num.period / omega_y,
