@@ -94,6 +94,9 @@ def build_parser() -> argparse.ArgumentParser:
                      help="save a figure: trajectory, x(t), y(t) and spectrum")  # fmt: skip
     sim.add_argument("--csv", metavar="CSV", default=None,
                      help="save the trajectory as CSV (t, x, y, vx, vy[, X, vX])")  # fmt: skip
+    from .cli_analyse import add_parser as _add_analyse
+
+    _add_analyse(sub, parser)  # python -m pendulum analyse FILE --length L
     return parser
 
 
@@ -254,7 +257,7 @@ def _run(args) -> int:
 
     def work():
         try:
-            result["code"] = _simulate(args)
+            result["code"] = getattr(args, "run", _simulate)(args)
         except BaseException as exc:  # reported by the main thread, never a traceback
             result["error"] = exc
 

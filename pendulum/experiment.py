@@ -56,6 +56,8 @@ __all__ = [
     "analyse",
     "infer_kappa",
     "estimate_rotation",
+    "record",
+    "amplitude_envelope",
     "release_amplitudes",
     "kappa_from_detuning",
     "kappa_2d_from_kappa",
@@ -952,6 +954,52 @@ def analyse(
     meta["kappa_error"] = errors.get("kappa")
     meta["rotation_error"] = errors.get("rotation")
     return Modulation(**values, source="experiment", meta=meta)
+
+
+def record(t, x, y, measurement: Modulation) -> Trajectory:
+    """The measured record as :func:`analyse` saw it, as a :class:`Trajectory`.
+
+    The same steps as :func:`analyse` with the measurement's settings (its
+    ``meta``: length, g, scale, the rotation it used): even sampling, offset
+    removed, turned onto the rod's axes, dimensionless. Velocities are
+    central differences; ``kappa`` is the fitted κ and ``x0, y0`` the estimated
+    release amplitudes. For figures (:func:`pendulum.plots.time_series`,
+    :func:`pendulum.plots.spectrum`) and for :func:`amplitude_envelope`.
+    """
+    m = measurement.meta
+    t, x, y = _array("t", t), _array("x", x), _array("y", y)
+    omega_y = m["omega_y"]
+    grid, xs, ys, _, _ = _uniform(t, x, y, omega_y)
+    xs, ys = xs * m["scale"] - m["offset_m"][0], ys * m["scale"] - m["offset_m"][1]
+    xd, yd = _turn(xs / m["length"], ys / m["length"], m["rotation"])
+    tau = (grid - grid[0]) * omega_y
+    return Trajectory(
+        t=tau, x=xd, y=yd, vx=np.gradient(xd, tau), vy=np.gradient(yd, tau), X=None, vX=None,
+        model="measured", kappa=float(m.get("kappa") or 0.0), gamma=0.0,
+        x0=float(m["release"][0]), y0=float(m["release"][1]), vx0=0.0, vy0=0.0,
+        backend="experiment", tol=0.0,
+    )  # fmt: skip
+
+
+def amplitude_envelope(traj: Trajectory, *, swings: float = 1.0):
+    """Amplitudes of x and y over time: ``sqrt(2 <x²>)`` over ``swings`` swings.
+
+    Returns ``(t, ax, ay)``, the times at the windows' centres (units of
+    ``1/ω_y``) and the two amplitudes (units of ``l``). Their exchange shows the
+    modulation, their common decay the damping.
+    """
+    dt = float(traj.t[1] - traj.t[0])
+    w = max(2, int(round(swings * 2 * math.pi / dt)))
+    n = len(traj.t) // w
+    if n < 2:
+        raise ValueError(f"the record holds fewer than 2 windows of {swings:g} swings")
+    sl = slice(0, n * w)
+
+    def amp(v):
+        return np.sqrt(2 * (v[sl] ** 2).reshape(n, w).mean(axis=1))
+
+    tc = traj.t[sl].reshape(n, w).mean(axis=1)
+    return tc, amp(traj.x), amp(traj.y)
 
 
 # ===================================================== synthetic measurements

@@ -1,0 +1,164 @@
+"""Command line: ``python -m pendulum analyse FILE --length L``.
+
+Reads a Tracker export (:func:`pendulum.tracker.load_csv`), analyses it
+(:func:`pendulum.experiment.analyse`: κ, T, damping, the lines, the camera's
+tilt), prints the report and the comparison with the theories
+(:func:`pendulum.lab.compare`), and with ``--plot`` writes a figure of the
+record, its spectrum with the lines marked and the amplitude envelope. Bad
+input exits with code 2 and a one-line message (through :mod:`pendulum.cli`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import warnings
+
+EXAMPLES = """\
+examples:
+  python -m pendulum analyse book/data/synthetic_tracker.txt --length 1
+  python -m pendulum analyse run2.txt --length 0.82 --rotate 3.5 --plot run2.png
+  python -m pendulum analyse two_tracks.txt --length 1 --track "mass B" --scale 0.0005
+
+The tilt (--rotate) is estimated from the data by default ("auto"); pass an angle in
+degrees to impose one: the data are turned counter-clockwise by it onto the rod's axes.
+"""
+
+
+def _rotate(text: str):
+    if text.strip().lower() == "auto":
+        return "auto"
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"--rotate must be 'auto' or an angle in degrees; got {text!r}"
+        ) from None
+    if not math.isfinite(v) or abs(v) > 360:
+        raise argparse.ArgumentTypeError(f"--rotate must be within ±360 degrees; got {text!r}")
+    return math.radians(v)
+
+
+def add_parser(sub, parent) -> argparse.ArgumentParser:
+    """Register ``analyse`` on the sub-parsers ``sub`` of :func:`pendulum.cli.build_parser`."""
+    from .cli import _float
+
+    p = sub.add_parser(
+        "analyse",
+        help="analyse a tracked pendulum (Tracker export): kappa, T and the comparison",
+        description="Analyse a Tracker export of a filmed pendulum: the modulation period, "
+        "the damping, the lines, kappa (from the measured lines by the resonant slow flow) "
+        "and the camera's tilt, each with its error; then the comparison with the paper's "
+        "formulas, the slow flows and an exact-model simulation at the fitted kappa.",
+        epilog=EXAMPLES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.error = parent.error  # one-line errors for the sub-command too
+    p.add_argument("file", metavar="FILE", help="Tracker text export (tab, comma or semicolon)")
+    p.add_argument("--length", type=_float("--length"), required=True,
+                   help="pendulum length in metres, suspension to the bob's centre")  # fmt: skip
+    p.add_argument("--g", type=_float("--g"), default=9.81,
+                   help="gravitational acceleration in m/s² (default 9.81)")  # fmt: skip
+    p.add_argument("--rotate", type=_rotate, default="auto",
+                   help="camera tilt: 'auto' (default) or an angle in degrees")  # fmt: skip
+    p.add_argument("--scale", type=_float("--scale"), default=1.0,
+                   help="metres per unit of x and y (e.g. per pixel; default 1)")  # fmt: skip
+    p.add_argument("--track", default=None, help="track name when the file holds several")
+    p.add_argument("--columns", default="t,x,y",
+                   help="names of the time and position columns (default t,x,y)")  # fmt: skip
+    p.add_argument("--fps", type=_float("--fps"), default=None,
+                   help="frame rate, if the file has frame numbers but no times")  # fmt: skip
+    p.add_argument("--t-release", type=_float("--t-release"), default=None,
+                   help="release time on the file's clock (default: the first frame)")  # fmt: skip
+    p.add_argument("--model", choices=("sphere", "reduced"), default="sphere",
+                   help="slow flow correcting kappa for amplitude (default sphere)")  # fmt: skip
+    p.add_argument("--gamma", type=_float("--gamma"), default=0.1,
+                   help="rod-to-bob mass ratio, rod kappa relation (default 0.1)")  # fmt: skip
+    p.add_argument("--no-exact", action="store_true",
+                   help="skip the exact-model simulation in the comparison")  # fmt: skip
+    p.add_argument("--plot", metavar="PNG", default=None,
+                   help="save a figure: record, spectrum with the lines, envelope")  # fmt: skip
+    p.set_defaults(run=run)
+    return p
+
+
+def _check(args) -> None:
+    """Every argument, before any work."""
+    from .cli import _writable
+    from .params import check_positive
+
+    check_positive("--length", args.length)
+    check_positive("--g", args.g)
+    check_positive("--scale", args.scale)
+    if args.fps is not None:
+        check_positive("--fps", args.fps)
+    if args.gamma < 0:
+        raise ValueError(f"--gamma must be >= 0; got {args.gamma:g}")
+    cols = tuple(c.strip() for c in args.columns.split(","))
+    if len(cols) != 3 or not all(cols):
+        raise ValueError(f"--columns must name three columns, e.g. t,x,y; got {args.columns!r}")
+    if not os.path.exists(args.file):
+        raise ValueError(f"{args.file}: no such file")
+    if args.plot is not None:
+        _writable("--plot", args.plot)
+        if not args.plot.lower().endswith((".png", ".pdf", ".svg")):
+            raise ValueError(f"--plot {args.plot!r}: the file type must be png, pdf or svg")
+
+
+def run(args) -> int:
+    """The ``analyse`` command; errors propagate to :mod:`pendulum.cli` (exit 2)."""
+    from . import lab, lab_report
+    from .experiment import analyse
+    from .tracker import load_csv
+
+    _check(args)
+    cols = tuple(c.strip() for c in args.columns.split(","))
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        track = load_csv(args.file, columns=cols, track=args.track, fps=args.fps)
+        mod = analyse(
+            track.t, track.x, track.y, length=args.length, g=args.g, scale=args.scale,
+            rotate=args.rotate, t_release=args.t_release, model=args.model, gamma=args.gamma,
+        )  # fmt: skip
+    print(f"pendulum analyse: {args.file} ({len(track.t)} frames)")
+    print(lab_report.report(mod))
+    for w in caught:
+        print(f"note: {str(w.message).splitlines()[0]}")
+    if mod.meta.get("kappa") is not None:
+        print()
+        print(lab_report.comparison(lab.compare(mod, exact=not args.no_exact)))
+    else:
+        print(f"note: no comparison: {mod.meta.get('kappa_note')}")
+    if args.plot:
+        _plot(track, mod, args.plot)
+        print(f"wrote {args.plot}")
+    return 0
+
+
+def _plot(track, mod, path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from . import plots
+    from .experiment import amplitude_envelope, record
+
+    rec = record(track.t, track.x, track.y, mod)
+    omega = mod.meta["omega_y"]
+    with plots.style():
+        fig, axes = plots.figure(2, 2, figsize=(11, 8))
+        plots.time_series(rec, axes=[axes[0, 0], axes[1, 0]])
+        plots.spectrum(rec, ax=axes[0, 1], modulation=mod)
+        tc, ax_, ay_ = amplitude_envelope(rec)
+        ax = axes[1, 1]
+        ax.plot(tc / omega, ax_, label="x amplitude")
+        ax.plot(tc / omega, ay_, label="y amplitude")
+        total = (ax_**2 + ay_**2) ** 0.5
+        d = mod.meta["damping"]
+        ax.plot(tc / omega, total[0] * (2.718281828459045 ** (-d * (tc - tc[0]))), "k--",
+                label=f"exp(−damping t), Q = {mod.meta['quality_factor']:.0f}")  # fmt: skip
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("amplitude (units of l)")
+        ax.set_title("envelope")
+        ax.legend()
+        fig.savefig(path, dpi=110)
