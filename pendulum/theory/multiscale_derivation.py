@@ -94,6 +94,11 @@ __all__ = [
     "release_equations",
     "modulation_depths",
     "side_frequencies",
+    "secular_terms",
+    "secular_contributions",
+    "cross_phase_coefficient",
+    "side_line_denominator",
+    "depth_pole",
     "to_kappa",
     "first_order_in",
     "Step",
@@ -690,3 +695,90 @@ def derivation() -> list[Step]:
             "agrees",
         ),
     ]
+
+
+# ============================================ small steps the chapters show
+def secular_terms(var: str = "x") -> sp.Expr:
+    """The secular part of the ``eps**3`` forcing: the coefficient of ``e^{i omega T0}``.
+
+    For ``x`` the resonant harmonic is ``e^{i omega T0}`` (``e^{i T0}`` for
+    ``y``); its coefficient, ``-2 i omega D_2 A + 2 omega**4 A**2 Abar`` for
+    ``x``, must vanish (the solvability condition, :func:`secular_condition`).
+    """
+    res = omega if var == "x" else sp.S.One
+    return third_order_forcing(var)[res]
+
+
+@_cached
+def secular_contributions(var: str = "x") -> dict[sp.Expr, sp.Expr]:
+    """What each term of the ``eps**3`` right-hand side gives to :func:`secular_terms`.
+
+    Returns ``{term: its coefficient of the resonant harmonic}`` (terms with
+    none are left out). Summed, they are :func:`secular_terms`. It shows why
+    the paper's ``sigma_x`` has no ``b**2``: the ``A B Bbar`` contributions of
+    ``x y'^2`` and ``x y y''`` cancel (:func:`cross_phase_coefficient`).
+    """
+    res = omega if var == "x" else sp.S.One
+    sol = first_order_solution(slow=(T2,))
+    unknowns = [f(*_SLOW) for f in (*_xn, *_yn)]
+    grouped: dict[sp.Expr, sp.Expr] = {}
+    for term in sp.Add.make_args(sp.expand(order_equations()[3][var].rhs)):
+        coeff, part = term.as_independent(*unknowns, as_Add=False)
+        grouped[part] = grouped.get(part, 0) + coeff
+    out: dict[sp.Expr, sp.Expr] = {}
+    for part, coeff in grouped.items():
+        term = sp.factor(coeff) * part
+        contribution = sp.factor(to_kappa(harmonics(_substitute(term, sol)).get(res, 0)))
+        if contribution != 0:
+            out[term] = contribution
+    return out
+
+
+def cross_phase_coefficient(var: str = "x") -> sp.Expr:
+    """The coefficient of ``A B Bbar`` (``B A Abar`` for ``y``) in :func:`secular_terms`: zero.
+
+    A non-zero value would put ``b**2`` into ``sigma_x``; it cancels between
+    the kinetic terms of the vertical motion.
+    """
+    own, own_bar, other, other_bar = (A, Abar, B, Bbar) if var == "x" else (B, Bbar, A, Abar)
+    expr = secular_terms(var)
+    return sp.expand(expr).coeff(own(T2)).coeff(other(T2)).coeff(other_bar(T2)).subs(own_bar(T2), 0)
+
+
+def side_line_denominator(var: str = "x") -> dict[str, sp.Expr]:
+    """The near-resonant denominator of the side line, exact and at first order.
+
+    The side-line term of ``x_3`` is forced at ``2 sigma_y - sigma_x``, close
+    to the free frequency ``omega``; its response is divided by
+    ``1 - kappa - (2 sigma_y - sigma_x)**2``. With :func:`slow_frequencies`
+    and at first order in ``kappa, a**2, b**2`` this is
+    ``(2 b**2 - a**2 - 4 kappa)/2`` (``(2 a**2 - b**2 + 4 kappa)/2`` for ``y``):
+    of the order of the amplitudes squared, not of one.
+
+    Returns
+    -------
+    dict
+        ``"exact"`` (in ``sigma_x, sigma_y, kappa``) and ``"first_order"``
+        (in ``a, b, kappa``).
+    """
+    stiff = (1 - kappa) if var == "x" else sp.S.One
+    f = _side_frequency(var)
+    exact = stiff - f**2
+    sf = slow_frequencies()
+    sigmas = {
+        sigma_x_sym: sf["sigma_x_kappa"].subs(a0, a / eps),
+        sigma_y_sym: sf["sigma_y"].subs(b0, b / eps),
+    }
+    return {"exact": exact, "first_order": first_order_in(exact.subs(sigmas), (kappa, a, b))}
+
+
+def depth_pole(ratio=2):
+    """The amplitude ``a`` where ``zeta_x`` has its pole on the line ``b = ratio * a``.
+
+    ``2 b**2 - a**2 - 4 kappa = 0`` with ``b = ratio a`` gives
+    ``a**2 = 4 kappa/(2 ratio**2 - 1)``; for the paper's releases
+    ``y0 = 2 x0`` that is ``7 a**2 = 4 kappa`` (``a = 0.0756`` at ``kappa = 0.01``),
+    between its comparison releases and its main example ``(0.1, 0.2)``.
+    """
+    ratio = sp.sympify(ratio)
+    return sp.sqrt(4 * kappa / (2 * ratio**2 - 1))

@@ -59,6 +59,18 @@ __all__ = [
     "coefficients",
     "slow_hamiltonian",
     "reduced_hamiltonian",
+    "N",
+    "p0",
+    "p1",
+    "p2",
+    "phi",
+    "time_derivative",
+    "conserved_quantities",
+    "polar_equations",
+    "hamiltonian_p_psi",
+    "p_velocity_squared",
+    "period_integrand",
+    "elliptic_period",
 ]
 
 #: Bookkeeping amplitude parameter.
@@ -240,3 +252,133 @@ def reduced_hamiltonian(model: str = "reduced") -> sp.Expr:
     c = coefficients(model)
     s, cr, g = c["self"], c["cross"], c["coupling"]
     return delta * p - (s - cr) * p * q + g * p * q * sp.cos(psi)
+
+
+# ============================================ small steps the chapters show
+#: Symbols of the reduction to one degree of freedom.
+N = sp.Symbol("N", positive=True)
+p0, p1, p2 = sp.symbols("p_0 p_1 p_2", real=True)
+phi = sp.Symbol("phi", real=True)
+alpha, beta = sp.symbols("alpha beta", real=True)
+
+
+def _conjugate(expr):
+    """The complex conjugate of an expression in ``A, Abar, B, Bbar`` (real coefficients)."""
+    swap = {A: Abar, Abar: A, B: Bbar, Bbar: B}
+    return sp.expand(
+        sp.conjugate(expr.xreplace(swap))
+        .xreplace({sp.conjugate(v): v for v in (A, Abar, B, Bbar)})
+        .subs({sp.conjugate(delta): delta})
+    )
+
+
+def _flow(model):
+    """``dA/dt, dAbar/dt, dB/dt, dBbar/dt`` from :func:`averaged_equations` (with ``delta``)."""
+    eq = averaged_equations(model)
+    kappa = _lag.kappa
+    dA = sp.expand(eq["A"].subs(kappa, 2 * delta))
+    dB = sp.expand(eq["B"].subs(kappa, 2 * delta))
+    return {A: dA, Abar: _conjugate(dA), B: dB, Bbar: _conjugate(dB)}
+
+
+def time_derivative(expr, model: str = "reduced") -> sp.Expr:
+    """``d expr/dt`` along the averaged flow (``expr`` in ``A, Abar, B, Bbar``)."""
+    flow = _flow(model)
+    return sp.expand(sum(sp.diff(expr, v) * dv for v, dv in flow.items()))
+
+
+def conserved_quantities(model: str = "reduced") -> dict[str, sp.Expr]:
+    """Two conserved quantities of the averaged flow: ``N = |A|^2 + |B|^2`` and ``K``.
+
+    ``N`` is the total action (the energy of the linear motion); ``K`` is
+    :func:`slow_hamiltonian`. Their :func:`time_derivative` is zero.
+    """
+    return {"N": A * Abar + B * Bbar, "K": slow_hamiltonian(model)}
+
+
+def polar_equations(model: str = "reduced") -> dict[str, sp.Expr]:
+    """The averaged flow in ``p = |A|^2``, ``q = |B|^2`` and the phases ``alpha, beta``.
+
+    With ``A = sqrt(p) e^{i alpha}``, ``B = sqrt(q) e^{i beta}`` and
+    ``psi = 2 (beta - alpha)``: ``dp/dt = 2 Re(Abar dA/dt)``,
+    ``d alpha/dt = Im(dA/dt / A)``, likewise ``q, beta``; ``dpsi/dt = 2 (beta' - alpha')``.
+    The phases enter only through ``psi``: one degree of freedom once ``N`` is fixed.
+    """
+    flow = _flow(model)
+    rule = {
+        A: sp.sqrt(p) * sp.exp(sp.I * alpha),
+        Abar: sp.sqrt(p) * sp.exp(-sp.I * alpha),
+        B: sp.sqrt(q) * sp.exp(sp.I * beta),
+        Bbar: sp.sqrt(q) * sp.exp(-sp.I * beta),
+    }
+
+    def real_imag(z):
+        z = sp.expand(z)
+        return sp.simplify((z + _star(z)) / 2), sp.simplify((z - _star(z)) / (2 * sp.I))
+
+    def _star(z):
+        return z.subs(sp.I, -sp.I)
+
+    dA = sp.expand(flow[A].subs(rule))
+    dB = sp.expand(flow[B].subs(rule))
+    ea, eb = sp.exp(-sp.I * alpha), sp.exp(-sp.I * beta)
+    ra, ia = real_imag(sp.expand(dA * ea / sp.sqrt(p)))  # (dA/A) = ra + i ia
+    rb, ib = real_imag(sp.expand(dB * eb / sp.sqrt(q)))
+    to_psi = {beta: alpha + psi / 2}
+    out = {
+        "dp": sp.simplify(sp.expand(2 * p * ra).subs(to_psi)),
+        "dq": sp.simplify(sp.expand(2 * q * rb).subs(to_psi)),
+        "dalpha": sp.simplify(sp.expand(ia).subs(to_psi)),
+        "dbeta": sp.simplify(sp.expand(ib).subs(to_psi)),
+    }
+    out["dpsi"] = sp.simplify(2 * (out["dbeta"] - out["dalpha"]))
+    return {k: sp.simplify(sp.expand(sp.expand_trig(v.rewrite(sp.cos)))) for k, v in out.items()}
+
+
+def hamiltonian_p_psi(model: str = "reduced") -> sp.Expr:
+    """``H(p, psi) = 2 K`` with ``q = N - p``: ``dpsi/dt = dH/dp``, ``dp/dt = -dH/dpsi``.
+
+    For both models ``H = 2 delta p - 2 g p (N - p)(1 - cos psi)`` (the reduced
+    model's ``g = 1/4`` gives the course's ``H = 2 delta p - p q (1 - cos psi)/2``).
+    """
+    return sp.expand(2 * reduced_hamiltonian(model).subs(q, N - p))
+
+
+def p_velocity_squared(model: str = "reduced") -> sp.Expr:
+    """``(dp/dt)^2`` on the release's level ``H = H(p0, 0) = 2 delta p0``, as a cubic in ``p``.
+
+    ``(dp/dt)^2 = (dH/dpsi)^2 = (2 g p q sin psi)^2`` with ``cos psi`` from
+    ``H = 2 delta p0``; this is ``8 g delta (p - p0)(p1 - p)(p - p2)`` where
+    ``p1, p2`` are the roots of ``p^2 - (N - k) p - k p0``, ``k = delta/(2 g)``.
+    """
+    g = coefficients(model)["coupling"]
+    H = hamiltonian_p_psi(model)
+    cos_psi = sp.solve(sp.Eq(H.subs(sp.cos(psi), sp.Symbol("c")), 2 * delta * p0), "c")[0]
+    qq = N - p
+    sin2 = 1 - cos_psi**2
+    return sp.factor(sp.expand((2 * g * p * qq) ** 2 * sin2))
+
+
+def period_integrand(model: str = "reduced") -> sp.Expr:
+    """``(dt/dphi)^2`` with ``p = p1 - (p1 - p0) sin^2 phi``: the period as an elliptic integral.
+
+    Returns ``4/(8 g delta (p1 - p2)(1 - m sin^2 phi))`` with
+    ``m = (p1 - p0)/(p1 - p2)``: so a half period is
+    ``int_0^{pi/2} 2 dphi/sqrt(8 g delta (p1 - p2)(1 - m sin^2 phi))`` and
+    ``T = 4 K(m)/sqrt(8 g delta (p1 - p2))``.
+    """
+    g = coefficients(model)["coupling"]
+    pp = p1 - (p1 - p0) * sp.sin(phi) ** 2
+    dp_dphi = sp.diff(pp, phi)
+    cubic = 8 * g * delta * (pp - p0) * (p1 - pp) * (pp - p2)
+    return sp.simplify(sp.factor(dp_dphi**2 / cubic))
+
+
+def elliptic_period(model: str = "reduced") -> sp.Expr:
+    """The period ``T = 4 K(m)/sqrt(8 g delta (p1 - p2))``, ``m = (p1 - p0)/(p1 - p2)``.
+
+    ``K`` is SymPy's ``elliptic_k`` (argument the parameter ``m``).
+    """
+    g = coefficients(model)["coupling"]
+    m = (p1 - p0) / (p1 - p2)
+    return 4 * sp.elliptic_k(m) / sp.sqrt(8 * g * delta * (p1 - p2))
