@@ -24,6 +24,9 @@ EXERCISES := $(wildcard book/exercises/*.ipynb)
 CORE_TESTS := $(wildcard tests/test_core_*.py)
 BENCHMARKS := $(wildcard benchmarks/bench_*.py)
 
+# Agg for scripts and tests. Book pages still show their figures: importing
+# pendulum.plots in a kernel switches it to the inline backend (tests/test_kernel_figures.py),
+# and make check-html fails on a page with fewer images than figure cells.
 export MPLBACKEND := Agg
 export PYTHONUNBUFFERED := 1
 
@@ -88,7 +91,7 @@ test-browser: $(STAMP)
 check-html: $(STAMP)
 	@test -f _build/html/index.html || { echo "make: no built book in _build/html: run make book first"; exit 1; }
 	$(PYTEST) tests/html -m html -p no:cacheprovider
-	@echo "Screenshots of every page: _build/screenshots/"
+	@echo "Screenshots of every page, whole, in tiles: _build/screenshots/1280/ and _build/screenshots/390/"
 
 # ------------------------------------------------------------ the rest
 bench: $(STAMP)

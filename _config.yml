@@ -85,7 +85,7 @@ sphinx:
       - book/_ext/static
     mathjax_path: mathjax/tex-chtml.js
     html_css_files:
-      - pendulum-tables.css # pendulum.tables: a table box that scrolls sideways on a phone
+      - pendulum-book.css # pendulum.tables boxes that scroll sideways on a phone; phone wrapping
     nb_ipywidgets_js:
       widgets-setup.js: {} # font path and MathJax 3 shim for the manager (see the file)
       requirejs/require.js: {}

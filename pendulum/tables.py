@@ -9,7 +9,7 @@ A book page shows results as tables, never as dicts or reprs. Two functions make
 
 Both return a :class:`Table`. In Jupyter (and so in the built book) it shows as an HTML
 ``<table>`` with a ``<thead>``, inside ``<div class="pendulum-table">``: the book's
-stylesheet (``book/_ext/static/pendulum-tables.css``) lets that box scroll sideways on
+stylesheet (``book/_ext/static/pendulum-book.css``) lets that box scroll sideways on
 a narrow phone screen instead of cutting the last columns off. ``str(table)`` is the
 same table as aligned plain text. A missing value (``None``) shows as "—"; numbers are
 plain numbers (``703.812``, ``1.5×10⁻⁷``), never ``np.float64(...)``.
@@ -20,8 +20,10 @@ Headers should say which model, which theory and which units a column holds, e.g
 Examples
 --------
 >>> from pendulum.records import Modulation
->>> a = Modulation(0.99, 1.01, 1.0, 0.98, 0.01, -0.2, 0.1, 314.159, source="numerics")
->>> b = Modulation(0.99, 1.01, 1.0, 0.98, 0.0098, -0.25, 0.1, 320.571, source="multiscale")
+>>> common = dict(sigma_x=0.99, sigma_x_side=1.01, sigma_y=1.0, sigma_y_side=0.98, zeta_y=0.1)
+>>> a = Modulation(**common, delta_sigma=0.01, zeta_x=-0.2, period=314.159, source="numerics")
+>>> b = Modulation(**common, delta_sigma=0.0098, zeta_x=-0.25, period=320.571,
+...                source="multiscale")
 >>> t = modulation_table(a, b, headers=["numerics", "theory"], fields=["period"],
 ...                      relative_to=a)
 >>> print(t)

@@ -77,17 +77,27 @@ def number(cell: str) -> float:
 @pytest.fixture
 def pair():
     a = Modulation(
-        np.float64(0.99123456789),
-        1.0087,
-        1.0,
-        0.9824,
-        np.float64(0.0088),
-        -0.2,
-        0.1,
-        np.float64(357.0),
+        sigma_x=np.float64(0.99123456789),
+        sigma_x_side=1.0087,
+        sigma_y=1.0,
+        sigma_y_side=0.9824,
+        delta_sigma=np.float64(0.0088),
+        zeta_x=-0.2,
+        zeta_y=0.1,
+        period=np.float64(357.0),
         source="numerics",
     )
-    b = Modulation(0.9911, 1.009, 1.0, None, 0.0095, -0.25, 0.125, 330.7, source="multiscale")
+    b = Modulation(
+        sigma_x=0.9911,
+        sigma_x_side=1.009,
+        sigma_y=1.0,
+        sigma_y_side=None,
+        delta_sigma=0.0095,
+        zeta_x=-0.25,
+        zeta_y=0.125,
+        period=330.7,
+        source="multiscale",
+    )
     return a, b
 
 
@@ -144,8 +154,28 @@ def test_relative_differences_by_hand(pair):
 
 
 def test_zero_reference_is_missing_not_infinite():
-    z = Modulation(1.0, None, 1.0, None, 0.0, 0.0, 0.0, None, source="numerics")
-    m = Modulation(1.0, None, 1.0, None, 0.01, 0.1, 0.1, 314.0, source="multiscale")
+    z = Modulation(
+        sigma_x=1.0,
+        sigma_x_side=None,
+        sigma_y=1.0,
+        sigma_y_side=None,
+        delta_sigma=0.0,
+        zeta_x=0.0,
+        zeta_y=0.0,
+        period=None,
+        source="numerics",
+    )
+    m = Modulation(
+        sigma_x=1.0,
+        sigma_x_side=None,
+        sigma_y=1.0,
+        sigma_y_side=None,
+        delta_sigma=0.01,
+        zeta_x=0.1,
+        zeta_y=0.1,
+        period=314.0,
+        source="multiscale",
+    )
     p = parse(tables.modulation_table(z, m, relative_to=z, fields=["delta_sigma", "zeta_x"]))
     assert [r[-1] for r in p.body] == ["—", "—"]
 
@@ -172,8 +202,28 @@ def test_text_form_is_aligned_and_complete(pair):
 
 
 def test_default_headers_must_differ():
-    m1 = Modulation(1, 1, 1, 1, 0.1, 0.1, 0.1, 31.4, source="numerics")
-    m2 = Modulation(1, 1, 1, 1, 0.1, 0.1, 0.1, 31.4, source="numerics")
+    m1 = Modulation(
+        sigma_x=1,
+        sigma_x_side=1,
+        sigma_y=1,
+        sigma_y_side=1,
+        delta_sigma=0.1,
+        zeta_x=0.1,
+        zeta_y=0.1,
+        period=31.4,
+        source="numerics",
+    )
+    m2 = Modulation(
+        sigma_x=1,
+        sigma_x_side=1,
+        sigma_y=1,
+        sigma_y_side=1,
+        delta_sigma=0.1,
+        zeta_x=0.1,
+        zeta_y=0.1,
+        period=31.4,
+        source="numerics",
+    )
     with pytest.raises(ValueError, match="headers must differ"):
         tables.modulation_table(m1, m2)
     assert parse(tables.modulation_table(m1, m2, headers=["reduced", "rod"])).head[1:] == [

@@ -12,7 +12,10 @@ that the book works with no network. Per page they check that
 - every ``<img>`` loads (``naturalWidth > 0``);
 - every internal link points at a built file and every ``#anchor`` exists there.
 
-A screenshot of each page's first screen goes to ``_build/screenshots/``.
+Each page is also screenshotted whole, in tiles of 1600 px height, at 1280 px and at
+390 px (a phone) wide: ``_build/screenshots/<width>/<page>-NN.png``. At 390 px no
+element may push the page wider than the screen (wide tables and equations scroll in
+their own box). Look at the tiles: a check cannot tell whether a page teaches.
 
 Environment: ``PENDULUM_BOOK_HTML`` (default ``_build/html``) and
 ``PENDULUM_CHROMIUM`` (default ``/usr/bin/chromium``).
@@ -23,6 +26,7 @@ from __future__ import annotations
 import functools
 import hashlib
 import http.server
+import math
 import os
 import re
 import shutil
@@ -42,7 +46,10 @@ ROOT = Path(__file__).resolve().parents[2]
 BUILD = Path(os.environ.get("PENDULUM_BOOK_HTML", ROOT / "_build" / "html")).resolve()
 SCREENSHOTS = BUILD.parent / "screenshots"
 VENDOR = ROOT / "book" / "_vendor"
-VIEWPORT = {"width": 1280, "height": 800}
+#: Screenshot widths (desktop, phone) and the height of one tile.
+WIDTHS = (1280, 390)
+TILE_HEIGHT = 1600
+VIEWPORT = {"width": WIDTHS[0], "height": TILE_HEIGHT}
 LOCAL_HOST = "127.0.0.1"
 
 if not (BUILD / "index.html").is_file():
@@ -114,6 +121,11 @@ class PageReport:
     math: dict = field(default_factory=dict)
     images: list[dict] = field(default_factory=list)
     links: list[str] = field(default_factory=list)
+    #: Per screenshot width: the page's height and the tiles saved.
+    heights: dict = field(default_factory=dict)
+    tiles: dict = field(default_factory=dict)
+    #: Elements that make the page wider than a 390 px screen.
+    phone_overflow: list[str] = field(default_factory=list)
 
 
 # Runs in the page once it has loaded: waits for MathJax and images, then reports.
@@ -207,14 +219,100 @@ def visit(browser, server):
                 found["links"],
             )
             page.wait_for_load_state("networkidle", timeout=30_000)
-            shot = SCREENSHOTS / (page_path.removesuffix(".html").replace("/", "__") + ".png")
-            page.screenshot(path=str(shot))
+            _tiles(page, page_path, WIDTHS[0], report)
         finally:
             context.close()
+        _phone_visit(page_path, report)
         cache[page_path] = report
         return report
 
+    def _phone_visit(page_path: str, report: PageReport) -> None:
+        width = WIDTHS[1]
+        context = browser.new_context(
+            viewport={"width": width, "height": TILE_HEIGHT}, service_workers="block"
+        )
+        context.route(
+            "**/*",
+            lambda r: r.continue_() if urlsplit(r.request.url).netloc == local else r.abort(),
+        )
+        page = context.new_page()
+        try:
+            page.goto(report.url, wait_until="load", timeout=60_000)
+            page.wait_for_load_state("networkidle", timeout=30_000)
+            page.evaluate(_SETTLE)
+            report.phone_overflow = page.evaluate(_OVERFLOW)
+            _tiles(page, page_path, width, report)
+        finally:
+            context.close()
+
     return _visit
+
+
+def _shot_name(page_path: str) -> str:
+    return page_path.removesuffix(".html").replace("/", "__")
+
+
+def _tiles(page, page_path: str, width: int, report: PageReport) -> None:
+    """Screenshot the whole page in tiles of TILE_HEIGHT px, top to bottom."""
+    folder = SCREENSHOTS / str(width)
+    folder.mkdir(parents=True, exist_ok=True)
+    height = int(page.evaluate("() => document.documentElement.scrollHeight"))
+    report.heights[width] = height
+    saved = []
+    for k in range(max(1, math.ceil(height / TILE_HEIGHT))):
+        top = k * TILE_HEIGHT
+        clip = {"x": 0, "y": top, "width": width, "height": min(TILE_HEIGHT, height - top)}
+        path = folder / f"{_shot_name(page_path)}-{k + 1:02d}.png"
+        page.screenshot(path=str(path), full_page=True, clip=clip)
+        saved.append(path)
+    report.tiles[width] = saved
+
+
+# Waits for MathJax, fonts and images (loaded eagerly) on a page.
+_SETTLE = """
+async () => {
+  if (window.MathJax && MathJax.startup && MathJax.startup.promise) {
+    await MathJax.startup.promise;
+  }
+  const imgs = [...document.images];
+  imgs.forEach((img) => { img.loading = "eager"; });
+  await Promise.all(imgs.map((img) => img.complete ? null : new Promise((done) => {
+    img.addEventListener("load", done);
+    img.addEventListener("error", done);
+  })));
+  await document.fonts.ready;
+}
+"""
+
+# Elements that stick out of a phone's screen without a scrolling box around them.
+_OVERFLOW = """
+() => {
+  const w = document.documentElement.clientWidth;
+  if (document.documentElement.scrollWidth <= w + 1) return [];
+  const scrolls = (el) => {
+    for (let p = el.parentElement; p; p = p.parentElement) {
+      const s = getComputedStyle(p);
+      if (["auto", "scroll", "hidden", "clip"].includes(s.overflowX) && p.clientWidth <= w) {
+        return true;
+      }
+    }
+    return false;
+  };
+  const out = [];
+  for (const el of document.querySelectorAll("body *")) {
+    const r = el.getBoundingClientRect();
+    if (r.width === 0 || r.right <= w + 1 || scrolls(el)) continue;
+    const s = getComputedStyle(el);
+    if (s.position === "fixed" || s.visibility === "hidden") continue;
+    const name = el.tagName.toLowerCase() + (el.id ? "#" + el.id : "") +
+      (el.className && typeof el.className === "string"
+        ? "." + el.className.trim().split(/\\s+/).join(".") : "");
+    out.push(`${name} (right edge ${Math.round(r.right)} px)`);
+    if (out.length >= 8) break;
+  }
+  return out.length ? out : [`page ${document.documentElement.scrollWidth} px wide`];
+}
+"""
 
 
 # ------------------------------------------------------------ static helpers
@@ -325,12 +423,24 @@ def test_vendored_assets_match_manifest():
         assert (BUILD / "_static" / name).read_bytes() == data, f"_static/{name} is stale"
 
 
-def test_screenshots_saved(visit):
-    for page_path in PAGES:
-        visit(page_path)
-    shots = {p.name for p in SCREENSHOTS.glob("*.png")}
-    chapters = [p for p in PAGES if p.startswith("book/")]
-    missing = [
-        p for p in chapters if p.removesuffix(".html").replace("/", "__") + ".png" not in shots
-    ]
-    assert not missing, f"no screenshot for {missing}"
+@pytest.mark.parametrize("page_path", PAGES)
+def test_page_fits_a_phone_screen(visit, page_path):
+    overflow = visit(page_path).phone_overflow
+    assert not overflow, (
+        f"at {WIDTHS[1]} px the page is wider than the screen (put it in a scrolling box):\n  "
+        + "\n  ".join(overflow)
+    )
+
+
+@pytest.mark.parametrize("page_path", PAGES)
+def test_screenshots_cover_the_whole_page(visit, page_path):
+    report = visit(page_path)
+    for width in WIDTHS:
+        height = report.heights.get(width)
+        tiles = report.tiles.get(width, [])
+        assert height, f"no page height measured at {width} px"
+        assert len(tiles) == max(1, math.ceil(height / TILE_HEIGHT)), (
+            f"{len(tiles)} tiles for a {height} px page at {width} px"
+        )
+        missing = [t.name for t in tiles if not t.is_file() or t.stat().st_size == 0]
+        assert not missing, f"screenshot tiles not written: {missing}"
