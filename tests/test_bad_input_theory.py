@@ -99,6 +99,16 @@ ROWS = [
         lambda: slowflow.predict(0.01, 0.04, 0.08, model="cone"),
         (ValueError, "model must be one of 'reduced', 'sphere'; got 'cone'"),
     ),
+    (
+        "slowflow order 3",
+        lambda: slowflow.predict(0.01, 0.04, 0.08, order=3),
+        (ValueError, "order must be 1 or 2; got 3"),
+    ),
+    (
+        "slowflow order 1 is the default",
+        lambda: slowflow.predict(0.01, 0.04, 0.08, order=1).period,
+        _approx(_period_by_quadrature(0.01, 0.04, 0.08), 1e-10),
+    ),
     ("slowflow at rest", lambda: slowflow.predict(0.01, 0.0, 0.0), (ValueError, "never moves")),
     (
         "slowflow nan kappa",

@@ -415,7 +415,9 @@ def trajectory(kappa: float, x0: float, y0: float, t, *, model: str = "reduced")
     return np.real(A * phase), np.real(B * phase)
 
 
-def predict(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Modulation:
+def predict(
+    kappa: float, x0: float, y0: float, *, model: str = "reduced", order: int = 1
+) -> Modulation:
     """The slow flow's prediction of every :class:`Modulation` field.
 
     ``T`` is the elliptic-integral period. Over one period the amplitudes are
@@ -435,6 +437,10 @@ def predict(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Mo
     model : {"reduced", "sphere"}
         The model averaged: the paraboloid of the paper's Eq. (18) or the bob
         on a sphere (the ``sphere`` model of :func:`pendulum.simulate`).
+    order : {1, 2}
+        Order of the averaging. ``1`` (default) is this module; ``2`` is the
+        second-order slow flow of :mod:`pendulum.theory.slowflow_order2`,
+        where that module exists.
 
     Returns
     -------
@@ -443,6 +449,18 @@ def predict(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Mo
         ``kappa = 0`` there is no modulation: ``period`` is ``None``,
         ``delta_sigma`` 0 and ζ 0, as in the numerics.
     """
+    if isinstance(order, bool) or order not in (1, 2):
+        raise ValueError(f"order must be 1 or 2; got {plain(order)}")
+    if order == 2:
+        try:
+            from . import slowflow_order2
+        except ModuleNotFoundError as exc:
+            if exc.name != f"{__package__}.slowflow_order2":
+                raise
+            raise ValueError(
+                "order=2 needs pendulum.theory.slowflow_order2, which is not installed here"
+            ) from None
+        return slowflow_order2.predict(kappa, x0, y0, model=model)
     coef = _coefficients(model)
     kappa, x0, y0 = _check(kappa, x0, y0)
     source = _SOURCE[model]
