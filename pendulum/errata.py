@@ -46,7 +46,9 @@ class Erratum:
         ``"error"`` (a wrong factor or sign), ``"omission"`` (a dropped term)
         or ``"approximation"`` (a silent first-order truncation).
     note : str
-        Consequences, in one or two sentences.
+        Consequences, in one or two sentences of Markdown: math in ``$...$``, and the
+        paper's equations as ``{eq:label}``, which the book replaces by the printed
+        number (:func:`pendulum.paper.eq`).
     """
 
     label: str
@@ -75,9 +77,10 @@ ERRATA: tuple[Erratum, ...] = (
         test=_MS + "test_erratum_to_solve_x3_factor_two",
         kind="error",
         note=(
-            "A factor 2 is missing from the non-secular forcing of x_3. It is a misprint only: "
-            "the prefactor (1-kappa)/4 of eq:full x3 (= 2(1-kappa)/8 with A = a/2) already "
-            "contains it, so eq:full x3, eq:short x3 and eq:x & y final are unaffected."
+            "A factor 2 is missing from the non-secular forcing of $x_3$. It is a misprint only: "
+            r"the prefactor $(1-\kappa)/4$ of {eq:full x3} ($= 2(1-\kappa)/8$ with $A = a/2$) "
+            "already contains it, so {eq:full x3}, {eq:short x3} and {eq:x & y final} are "
+            "unaffected."
         ),
     ),
     Erratum(
@@ -88,9 +91,9 @@ ERRATA: tuple[Erratum, ...] = (
         kind="omission",
         note=(
             "The right-hand sides of the second-order equations are printed without their "
-            "complex conjugate (the other equations of the section carry '+cc'). Harmless: "
-            "the secular condition D_1A = D_1B = 0 (eq:D_1AB) reads the e^{i omega T_0} "
-            "coefficient only."
+            r"complex conjugate (the other equations of the section carry $+\,cc$). Harmless: "
+            r"the secular condition $\mathrm{D}_1A = \mathrm{D}_1B = 0$ ({eq:D_1AB}) reads the "
+            r"coefficient of $e^{i\omega T_0}$ only."
         ),
     ),
 )
@@ -111,7 +114,7 @@ APPROXIMATIONS: tuple[Erratum, ...] = (
         kind="approximation",
         note=(
             "Stated in the paper as a first-order approximation; the exact roots agree to "
-            "O(kappa^2)."
+            r"$O(\kappa^2)$."
         ),
     ),
     Erratum(
@@ -121,8 +124,8 @@ APPROXIMATIONS: tuple[Erratum, ...] = (
         test=_MS + "test_first_order_solution",
         kind="approximation",
         note=(
-            "The printed frequency solves D_0^2x_1+(1-kappa)x_1=0 only to first order "
-            "(residual kappa^2/4 x_1)."
+            r"The printed frequency solves $\mathrm{D}_0^2x_1+(1-\kappa)x_1=0$ only to first "
+            r"order (residual $\tfrac14\kappa^2 x_1$)."
         ),
     ),
     Erratum(
@@ -131,7 +134,7 @@ APPROXIMATIONS: tuple[Erratum, ...] = (
         derived=r"-2i\omega\,\mathrm{D}_2A+2(1-\kappa)^2A^2\bar{A}",
         test=_MS + "test_third_order_secular_coefficient",
         kind="approximation",
-        note="The secular (resonant) coefficient agrees to first order in kappa.",
+        note=r"The secular (resonant) coefficient agrees to first order in $\kappa$.",
     ),
     Erratum(
         label="eq:solve A",
@@ -139,7 +142,7 @@ APPROXIMATIONS: tuple[Erratum, ...] = (
         derived=r"-i\omega\,\mathrm{D}_2A+(1-\kappa)^2A^2\bar{A}=0",
         test=_MS + "test_secular_condition_eq_solve_A",
         kind="approximation",
-        note="Half the secular coefficient above; agrees to first order in kappa.",
+        note=r"Half the secular coefficient above; agrees to first order in $\kappa$.",
     ),
     Erratum(
         label="eq:A",
@@ -147,7 +150,10 @@ APPROXIMATIONS: tuple[Erratum, ...] = (
         derived=r"\mathrm{D}_2\theta=-\tfrac14a_0^2(1-\kappa)^{3/2}",
         test=_MS + "test_polar_solution_eq_A",
         kind="approximation",
-        note="(1-kappa)^{3/2} = 1 - 3kappa/2 + O(kappa^2); so also in eq:A.",
+        note=(
+            r"$(1-\kappa)^{3/2} = 1 - \tfrac32\kappa + O(\kappa^2)$, so the printed rate agrees "
+            "with the derived one to first order."
+        ),
     ),
     Erratum(
         label="eq:full x3",
@@ -159,10 +165,11 @@ APPROXIMATIONS: tuple[Erratum, ...] = (
         test=_MS + "test_slow_frequencies",
         kind="approximation",
         note=(
-            "The definition of sigma_x under eq:full x3. Agrees to first order; the error "
-            "1 - kappa/2 - sqrt(1-kappa) = kappa^2/8 + ... is 1.3e-3 at kappa = 0.1, i.e. 2.5% "
-            "of Delta sigma there (pendulum.multiscale.sigma_x(form='exact-kappa') removes it; "
-            "tests/test_multiscale.py::test_kappa_sweep_against_numerics measures both)."
+            r"The definition of $\sigma_x$ under {eq:full x3}. Agrees to first order; the error "
+            r"$1 - \kappa/2 - \sqrt{1-\kappa} = \kappa^2/8 + \dots$ is $1.3\times10^{-3}$ at "
+            r"$\kappa = 0.1$, i.e. 2.5 % of $\Delta\sigma$ there "
+            "(`pendulum.multiscale.sigma_x(form='exact-kappa')` removes it; "
+            "`tests/test_multiscale.py::test_kappa_sweep_against_numerics` measures both)."
         ),
     ),
     Erratum(
@@ -178,8 +185,8 @@ APPROXIMATIONS: tuple[Erratum, ...] = (
         test=_MS + "test_final_solution_eq_x_y_final",
         kind="approximation",
         note=(
-            "The side-line denominators are truncated at first order in kappa, a^2, b^2; "
-            "the test shows the printed form is exactly that truncation."
+            r"The side-line denominators are truncated at first order in $\kappa$, $a^2$, "
+            "$b^2$; the test shows the printed form is exactly that truncation."
         ),
     ),
     Erratum(
@@ -192,8 +199,9 @@ APPROXIMATIONS: tuple[Erratum, ...] = (
         test=_MS + "test_modulation_period_eq_T",
         kind="approximation",
         note=(
-            "The printed form uses the first-order Delta sigma = (a^2-b^2+2kappa)/4. It is "
-            "finite at kappa = 0, where a release from rest shows no modulation."
+            r"The printed form uses the first-order $\Delta\sigma = (a^2-b^2+2\kappa)/4$. It is "
+            r"finite at $\kappa = 0$, where a release from rest shows no modulation (and "
+            r"negative there when $a < b$, since then $\sigma_x > \sigma_y$)."
         ),
     ),
 )
