@@ -862,9 +862,10 @@ def analyse(
     grid, xs, ys, dt_s, note = _uniform(t, x, y, omega_y)
     xs, ys = xs * scale, ys * scale
     offset = (float(np.mean(xs)), float(np.mean(ys)))
-    xs, ys = xs - offset[0], ys - offset[1]
-    if max(np.max(np.abs(xs)), np.max(np.abs(ys))) == 0:
+    size = max(1.0, float(np.max(np.abs(xs))), float(np.max(np.abs(ys))))
+    if max(float(np.ptp(xs)), float(np.ptp(ys))) <= 1e-9 * size:
         raise ValueError("x and y are constant: the bob never moves, nothing to analyse")
+    xs, ys = xs - offset[0], ys - offset[1]
     tau = (grid - grid[0]) * omega_y
     dt = float(tau[1] - tau[0])
     xc, yc = xs / length, ys / length  # camera axes, dimensionless
