@@ -13,11 +13,17 @@ load without console errors. Two things in the toolchain break that:
   starts with a ``<link>`` to Font Awesome 4 on a CDN for its button icons. The
   theme already ships Font Awesome, whose script draws those icons (``fa fa-play``
   and the other v4 names), so :func:`drop_cdn_stylesheets` removes the link.
+- The same animation is an ``<img>`` without alt text (myst-nb's ``image: alt`` cell
+  option applies to image outputs only). :func:`animation_alt_text` gives it the alt
+  text of its cell's ``:mystnb: image: alt:`` option.
 """
 
 from __future__ import annotations
 
+import html
 import re
+
+from docutils import nodes
 
 #: Stylesheets that notebook outputs link from CDNs and the book already provides.
 CDN_STYLESHEET = re.compile(
@@ -51,8 +57,27 @@ def drop_cdn_stylesheets(app, pagename, templatename, context, doctree) -> None:
         context["body"] = CDN_STYLESHEET.sub("", body)
 
 
+#: The frame image of ``Animation.to_jshtml`` (``<img id="_anim_img<uid>">``), without alt.
+ANIMATION_IMG = re.compile(r"<img\s+id=\"_anim_img[0-9a-f]+\"(?![^>]*\balt=)", re.IGNORECASE)
+
+
+def animation_alt_text(app, doctree, docname) -> None:
+    for cell in doctree.findall(nodes.container):
+        if cell.get("nb_element") != "cell_code":
+            continue
+        alt = ((cell.get("cell_metadata") or {}).get("mystnb") or {}).get("image", {}).get("alt")
+        if not alt:
+            continue
+        attr = f'alt="{html.escape(" ".join(str(alt).split()), quote=True)}"'
+        for raw in list(cell.findall(nodes.raw)):
+            if "html" in raw.get("format", "").split() and ANIMATION_IMG.search(raw.astext()):
+                text = ANIMATION_IMG.sub(lambda m, a=attr: f"{m.group(0)} {a}", raw.astext())
+                raw.replace_self(nodes.raw(text, text, format=raw["format"]))
+
+
 def setup(app):
     # After myst-nb has added its per-page (widget) scripts.
     app.connect("html-page-context", dedupe_scripts, priority=900)
     app.connect("html-page-context", drop_cdn_stylesheets, priority=900)
+    app.connect("doctree-resolved", animation_alt_text)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
