@@ -551,7 +551,8 @@ def infer_kappa(delta_sigma, sigma_y, x0, y0, *, model="sphere", gamma=DEFAULT_G
         m = predict(k2, x0, y0)
         return abs(m.delta_sigma) / m.sigma_y - target
 
-    k2 = _secant(gap, 2 * target, 2.1 * target, target)
+    start = min(2 * target, 0.4 * KAPPA_MAX)  # kappa ≈ 2 Δσ at small amplitude
+    k2 = _secant(gap, start, 1.05 * start, target)
     if k2 is None:
         lo, hi = 1e-7, KAPPA_MAX
         if gap(lo) > 0 or gap(hi) < 0:
