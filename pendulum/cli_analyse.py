@@ -140,25 +140,13 @@ def _plot(track, mod, path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
-    from . import plots
-    from .experiment import amplitude_envelope, record
+    from . import lab_plots, plots
+    from .experiment import record
 
     rec = record(track.t, track.x, track.y, mod)
-    omega = mod.meta["omega_y"]
     with plots.style():
         fig, axes = plots.figure(2, 2, figsize=(11, 8))
         plots.time_series(rec, axes=[axes[0, 0], axes[1, 0]])
         plots.spectrum(rec, ax=axes[0, 1], modulation=mod)
-        tc, ax_, ay_ = amplitude_envelope(rec)
-        ax = axes[1, 1]
-        ax.plot(tc / omega, ax_, label="x amplitude")
-        ax.plot(tc / omega, ay_, label="y amplitude")
-        total = (ax_**2 + ay_**2) ** 0.5
-        d = mod.meta["damping"]
-        ax.plot(tc / omega, total[0] * (2.718281828459045 ** (-d * (tc - tc[0]))), "k--",
-                label=f"exp(−damping t), Q = {mod.meta['quality_factor']:.0f}")  # fmt: skip
-        ax.set_xlabel("t (s)")
-        ax.set_ylabel("amplitude (units of l)")
-        ax.set_title("envelope")
-        ax.legend()
+        lab_plots.envelope(rec, mod, ax=axes[1, 1])
         fig.savefig(path, dpi=110)

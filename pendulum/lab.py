@@ -391,9 +391,9 @@ class ErrorMap:
         formulas without a physical root).
     denominators : dict of ndarray
         The paper's non-resonant denominators ``2b² − a² − 4κ`` (``"x"``) and
-        ``2a² − b² + 4κ`` (``"y"``) at the amplitudes ``a, b`` solved from the
-        release (``eq:x0 & y0``), NaN where there is no root; their zero
-        contours are the curves where the formulas break down.
+        ``2a² − b² + 4κ`` (``"y"``) at the small-amplitude values ``a = x0``,
+        ``b = y0``; their zero curves, ``κ = (2y0² − x0²)/4`` and
+        ``κ = (y0² − 2x0²)/4``, are where the formulas break down.
     model : str
     seconds : float
         Wall time of the simulations.
@@ -461,16 +461,15 @@ def error_map(kappa, alpha, *, ratio: float = 2.0, model: str = "reduced",
     T_sf = np.array([[slowflow.period(k, a, ratio * a, model=model) for a in alpha]
                      for k in kappa])  # fmt: skip
     T_ms = np.full(shape, np.nan)
-    dx, dy = np.full(shape, np.nan), np.full(shape, np.nan)
     for i, k in enumerate(kappa):
         for j, a in enumerate(alpha):
             try:
-                aa, bb = multiscale.amplitudes(k, a, ratio * a)
                 T_ms[i, j] = multiscale.predict(k, a, ratio * a).period
             except (ValueError, ArithmeticError):
                 continue
-            dx[i, j] = 2 * bb * bb - aa * aa - 4 * k
-            dy[i, j] = 2 * aa * aa - bb * bb + 4 * k
+    K, A = np.meshgrid(kappa, alpha, indexing="ij")
+    dx = 2 * (ratio * A) ** 2 - A**2 - 4 * K  # at the small-amplitude values a = x0, b = y0
+    dy = 2 * A**2 - (ratio * A) ** 2 + 4 * K
     numerics = np.full(shape, np.nan)
     start = time.perf_counter()
     for i, k in enumerate(kappa):

@@ -1,0 +1,106 @@
+"""The lab's figures: a measurement's amplitude envelope, and where each theory holds.
+
+Presentation only, in the style of :mod:`pendulum.plots` (one function per figure
+kind, an optional ``ax=``, returns ``(fig, ax)``, never ``plt.show()``):
+
+* :func:`envelope` — the amplitudes of x and y of a measured record against time in
+  seconds, with the fitted decay ``exp(−damping ω_y t)``;
+* :func:`error_map` — a heat map of one theory's relative error in T from
+  :func:`pendulum.lab.error_map`, with the curves where the paper's non-resonant
+  denominators vanish.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .lab import ErrorMap
+from .labels import COMPONENT_COLORS, SOURCE_LABELS
+from .plots import _ax, _styled, _tidy
+from .records import Modulation, Trajectory
+
+__all__ = ["envelope", "error_map"]
+
+
+@_styled
+def envelope(record: Trajectory, measurement: Modulation, ax=None):
+    """Amplitudes of x and y of a measured record (:func:`pendulum.experiment.record`).
+
+    The two amplitudes exchange energy with the modulation period and decay
+    together; the dashed line is the total amplitude of the first window times
+    ``exp(−damping ω_y t)`` with the fitted damping.
+    """
+    from .experiment import amplitude_envelope
+
+    fig, ax = _ax(ax, figsize=(6.0, 3.2))
+    omega = measurement.meta["omega_y"]
+    tc, ax_, ay_ = amplitude_envelope(record)
+    ts = tc / omega
+    ax.plot(ts, ax_, color=COMPONENT_COLORS["x"], label="amplitude of $x$")
+    ax.plot(ts, ay_, color=COMPONENT_COLORS["y"], label="amplitude of $y$")
+    total = np.sqrt(ax_**2 + ay_**2)
+    d = measurement.meta["damping"]
+    q = measurement.meta["quality_factor"]
+    ax.plot(ts, total[0] * np.exp(-d * (tc - tc[0])), "k--", lw=1,
+            label=f"total, fitted decay ($Q$ = {q:.0f})")  # fmt: skip
+    ax.plot(ts, total, color="0.5", lw=0.8, label="total amplitude")
+    ax.set_xlabel("time $t$ (s)")
+    ax.set_ylabel("amplitude (units of $l$)")
+    ax.set_ylim(0, None)
+    ax.legend(loc="lower left", fontsize="small", ncols=2)
+    _tidy(ax)
+    return fig, ax
+
+
+@_styled
+def error_map(result: ErrorMap, theory: str, ax=None, limit: float = 0.3):
+    """Heat map of ``theory``'s relative error in T over κ × release amplitude.
+
+    Colours run from −``limit`` to +``limit`` on a symmetric logarithmic scale
+    (linear within ±0.3 %; a diverging map; larger errors saturate); grey cells
+    have no value (the paper's formulas without a physical root). Contours: the relative error ±1 % (thin) and the zero curves of the
+    paper's denominators ``2b² − a² − 4κ`` (solid) and ``2a² − b² + 4κ``
+    (dashed).
+    """
+    if theory not in result.errors:
+        raise ValueError(f"theory must be one of {', '.join(map(repr, result.errors))}; "
+                         f"got {theory!r}")  # fmt: skip
+    fig, ax = _ax(ax, figsize=(5.2, 4.0))
+    err = np.ma.masked_invalid(result.errors[theory])
+    A, K = np.meshgrid(result.alpha, result.kappa)
+    cmap = _diverging()
+    cmap.set_bad("0.85")
+    from matplotlib.colors import SymLogNorm
+
+    norm = SymLogNorm(linthresh=0.003, linscale=0.5, vmin=-limit, vmax=limit, base=10)
+    mesh = ax.pcolormesh(A, K, err, cmap=cmap, norm=norm, shading="nearest")
+    ticks = [t for t in (0.003, 0.01, 0.03, 0.1, 0.3) if t <= limit]
+    cb = fig.colorbar(mesh, ax=ax, extend="both", ticks=[-t for t in ticks[::-1]] + [0] + ticks)
+    cb.set_label(f"relative error in $T$, {SOURCE_LABELS.get(theory, theory)}")
+    cb.ax.yaxis.set_major_formatter(_percent())
+    if np.nanmin(np.abs(err)) < 0.01 < np.nanmax(np.abs(err)):
+        ax.contour(A, K, np.abs(err.filled(np.nan)), levels=[0.01], colors="k",
+                   linewidths=0.6)  # fmt: skip
+    for key, ls in (("x", "-"), ("y", "--")):
+        d = result.denominators[key]
+        if np.nanmin(d) < 0 < np.nanmax(d):
+            ax.contour(A, K, d, levels=[0.0], colors="k", linewidths=1.6, linestyles=ls)
+    ax.set_xlabel(rf"release $x_0 = \alpha$, $y_0 = {result.ratio:g}\alpha$ (units of $l$)")
+    ax.set_ylabel(r"$\kappa$")
+    ax.set_xlim(result.alpha[0], result.alpha[-1])
+    ax.set_ylim(result.kappa[0], result.kappa[-1])
+    return fig, ax
+
+
+def _diverging():
+    import matplotlib as mpl
+
+    return mpl.colormaps["RdBu_r"].copy()
+
+
+def _percent():
+    from matplotlib.ticker import FuncFormatter
+
+    return FuncFormatter(lambda v, _: f"{100 * v:+g} %" if not math.isclose(v, 0) else "0")
