@@ -730,7 +730,7 @@ def evolution(
     if axes is None:
         nrows = math.ceil(n / ncols)
         fig, axes = plt.subplots(
-            nrows, ncols, figsize=(2.7 * ncols + 0.4, 2.75 * nrows + 0.6), sharex=True, sharey=True
+            nrows, ncols, figsize=(2.35 * ncols + 0.4, 2.4 * nrows + 0.7), sharex=True, sharey=True
         )
     axes = np.atleast_1d(axes).ravel()
     fig = axes[0].figure
@@ -1423,6 +1423,7 @@ def animation_html(
     frame_format: str = "jpeg",
     *,
     quality: int = 60,
+    alt: str | None = None,
     **kwargs,
 ) -> str:
     """:func:`animation` as self-contained HTML/JavaScript (matplotlib's ``HTMLWriter``).
@@ -1440,9 +1441,13 @@ def animation_html(
     frame_format : {"jpeg", "png"}
     quality : int
         JPEG quality, 1 to 95 (keyword-only); ignored for PNG.
+    alt : str, optional
+        Alt text of the animation's image, for screen readers (keyword-only); default a
+        sentence saying what the frames show.
     **kwargs
         Passed to :func:`animation`.
     """
+    import html
     import tempfile
     from pathlib import Path
 
@@ -1459,4 +1464,10 @@ def animation_html(
         path = Path(tmp, "animation.html")
         writer = HTMLWriter(fps=1000 / anim._interval, embed_frames=True, default_mode="loop")
         anim.save(str(path), writer=writer, savefig_kwargs=savefig)
-        return path.read_text()
+        text = path.read_text()
+    if alt is None:
+        alt = (
+            f"Animation in {kwargs.get('n_frames', 64)} frames of the bob in the horizontal "
+            "plane: the bob, its last oscillation and the pattern it has drawn so far"
+        )
+    return text.replace("<img id=", f'<img alt="{html.escape(alt)}" id=', 1)
