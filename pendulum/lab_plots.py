@@ -61,8 +61,8 @@ def error_map(result: ErrorMap, theory: str, ax=None, limit: float = 0.3):
     Colours run from −``limit`` to +``limit`` on a symmetric logarithmic scale
     (linear within ±0.3 %; a diverging map; larger errors saturate); grey cells
     have no value (the paper's formulas without a physical root). Contours: the
-    relative error ±1 % (thin) and the zero curves of the paper's denominators ``2b² − a² − 4κ`` (solid) and ``2a² − b² + 4κ``
-    (dashed).
+    relative error ±1 % (thin) and the zero curves of the paper's denominators
+    ``2b² − a² − 4κ`` (solid) and ``2a² − b² + 4κ`` (dashed).
     """
     if theory not in result.errors:
         raise ValueError(f"theory must be one of {', '.join(map(repr, result.errors))}; "
