@@ -65,14 +65,17 @@ test-unit: $(STAMP)
 	$(PYTEST) -m "not browser and not html" --ignore=tests/html
 
 # The package must work without heyoka: tests/hide_heyoka/heyoka.py shadows it.
+# Every test marked `simulates` runs again on the scipy fallback (tests marked
+# `scipy_slow` take minutes there and are left out); so do the core tests, marked or not.
+NO_HEYOKA := PYTHONPATH=tests/hide_heyoka PENDULUM_HIDE_HEYOKA=1
+NO_HEYOKA_MARKS := not browser and not html and not scipy_slow
 test-no-heyoka: $(STAMP)
-ifeq ($(CORE_TESTS),)
-	@echo "make: test-no-heyoka: no tests/test_core_*.py yet"
-else
-	PYTHONPATH=tests/hide_heyoka PENDULUM_HIDE_HEYOKA=1 $(PY) -c \
+	$(NO_HEYOKA) $(PY) -c \
 	  'import pendulum; b = pendulum.available_backends(); assert b == ("scipy",), b; print("heyoka hidden; backends:", b)'
-	PYTHONPATH=tests/hide_heyoka PENDULUM_HIDE_HEYOKA=1 \
-	  $(PYTEST) -m "not browser and not html" -p no:cacheprovider $(CORE_TESTS)
+	$(NO_HEYOKA) $(PYTEST) -p no:cacheprovider -m "simulates and $(NO_HEYOKA_MARKS)" \
+	  --ignore=tests/html --ignore=tests/browser tests
+ifneq ($(CORE_TESTS),)
+	@$(NO_HEYOKA) $(call pytest_may_be_empty,-p no:cacheprovider -m "not simulates and $(NO_HEYOKA_MARKS)" $(CORE_TESTS),test-no-heyoka (core tests not marked simulates))
 endif
 
 test-exercises: $(STAMP)

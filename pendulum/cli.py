@@ -155,6 +155,11 @@ def _check_arguments(args) -> None:
             raise ValueError(
                 f"--plot {args.plot!r}: the file type must be one of {', '.join(sorted(kinds))}"
             )
+    if args.x0 == 0 and args.y0 == 0:
+        raise ValueError(
+            "the bob never moves (x0 = y0 = 0, released from rest): nothing to analyse; "
+            "give --x0 or --y0 non-zero"
+        )
     # the release, model, gamma, damping and backend: a one-step run
     pendulum.simulate(
         args.kappa, args.x0, args.y0, 1.0, n=2, model=args.model, gamma=args.gamma,

@@ -15,6 +15,8 @@ import pendulum
 from pendulum import studies
 from pendulum.records import MODULATION_FIELDS, Modulation
 
+pytestmark = pytest.mark.simulates
+
 
 def _modulation(**fields):
     """A Modulation built by keyword, the fields not given None."""

@@ -5,6 +5,8 @@ import pytest
 
 from pendulum import studies, surfaces
 
+pytestmark = pytest.mark.simulates
+
 
 @pytest.mark.parametrize("model", ["reduced", "exact"])
 def test_planar_frequency_shift_matches_simulated_swings(model):
@@ -13,6 +15,7 @@ def test_planar_frequency_shift_matches_simulated_swings(model):
     assert np.allclose(measured, surfaces.planar_frequency_shift(amps, model), rtol=0.01)
 
 
+@pytest.mark.scipy_slow  # 50000 time units per ellipse: over a minute each on scipy
 @pytest.mark.parametrize("model", ["reduced", "exact"])
 def test_precession_rate_matches_simulated_ellipses(model):
     a = np.array([0.05])

@@ -20,6 +20,8 @@ from pendulum import widgets  # noqa: E402
 from pendulum.explorer import compute  # noqa: E402
 from pendulum.widgets import Explorer  # noqa: E402
 
+pytestmark = pytest.mark.simulates
+
 PNG = b"\x89PNG\r\n\x1a\n"
 #: Short modulation periods (T ≈ 130-250) keep every update quick, on either backend.
 FAST = dict(kappa=0.03, alpha=0.03, ratio=2.0, periods=3.0)

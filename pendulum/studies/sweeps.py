@@ -20,6 +20,7 @@ spare.
 from __future__ import annotations
 
 import math
+import sys
 import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -28,6 +29,7 @@ from importlib import import_module
 import numpy as np
 
 from ..params import check_finite
+from ..progress import track
 from ..records import MODULATION_FIELDS, Modulation, Trajectory
 from ..simulation import simulate, simulate_many
 from ..spectral import ModulationWarning, modulation
@@ -229,14 +231,19 @@ def _simulate_and_measure(kappa, x0, y0, t_need, model, backend, workers, progre
 
 
 def _bar(items, enabled: bool, desc: str):
-    """``items``, wrapped in a tqdm progress bar if asked for and available."""
-    if not enabled:
-        return items
-    try:
-        from tqdm.auto import tqdm
-    except ImportError:  # pragma: no cover
-        return items
-    return tqdm(items, desc=desc, unit="point")
+    """``items``, counted by the package's progress bar (:mod:`pendulum.progress`)."""
+    return track(items, enabled=enabled, desc=desc, unit="point")
+
+
+#: A sweep of at least this many points shows its progress by default (in a terminal).
+LONG_SWEEP = 20
+
+
+def _show_progress(progress: bool | None, n_points: int) -> bool:
+    """``progress``, or for ``None``: a long sweep run from a terminal."""
+    if progress is not None:
+        return bool(progress)
+    return n_points >= LONG_SWEEP and bool(getattr(sys.stderr, "isatty", lambda: False)())
 
 
 def sweep(
@@ -253,7 +260,7 @@ def sweep(
     t_min: float = T_MIN,
     t_cap: float = T_CAP,
     workers: int | None = None,
-    progress: bool = False,
+    progress: bool | None = None,
 ) -> SweepTable:
     """Numerics and theories over a list of parameter points.
 
@@ -291,8 +298,10 @@ def sweep(
         Bounds on the record length.
     workers : int, optional
         Threads/processes for :func:`pendulum.simulate_many`.
-    progress : bool
-        Show tqdm progress bars (integration, then measurement).
+    progress : bool, optional
+        Show progress bars (integration, then measurement). Default: shown
+        for a long sweep (:data:`LONG_SWEEP` points or more) run from a
+        terminal; pass ``True`` in a notebook.
 
     Returns
     -------
@@ -319,6 +328,7 @@ def sweep(
     for k, u, v in zip(kap, a, b, strict=True):
         simulate(k, u, v, t_max=1.0, n=2, model=model, backend=backend)
 
+    progress = _show_progress(progress, len(kap))
     preds = _predictors(theories)
     records: dict[str, tuple] = {}
     notes: dict[str, tuple] = {}
