@@ -121,7 +121,16 @@ def test_slow_flow_bad_input(args, name):
 
 @pytest.mark.parametrize("model", slowflow.MODELS)
 @pytest.mark.parametrize(
-    "kappa, x0, y0", [(0.01, 0.04, 0.08), (0.002, 0.1, 0.05), (0.05, 0.15, 0.1), (1e-4, 0.01, 0.08)]
+    "kappa, x0, y0",
+    [
+        (0.01, 0.04, 0.08),
+        (0.002, 0.1, 0.05),
+        (0.05, 0.15, 0.1),
+        (1e-4, 0.01, 0.08),
+        (0.01, -0.04, 0.08),
+        (0.02, 0.05, -0.03),
+        (0.9, -0.1, -0.2),
+    ],
 )
 def test_closed_form_is_the_integrated_slow_flow(model, kappa, x0, y0):
     """A(t), B(t) from the elliptic functions equal the averaged equations integrated."""

@@ -280,7 +280,9 @@ class Orbit:
         re = -sn * dn * np.sqrt(dp * (self.p1 - self.p2) / p)
         im = cn * np.sqrt(k * dp / p)
         eb = ea * np.exp(-1j * math.pi * tau / T)
-        return np.sqrt(p) * ea, (re + 1j * im) * eb
+        # A -> -A and B -> -B are symmetries of the flow: the signs of the release.
+        sa, sb = math.copysign(1.0, self.x0), math.copysign(1.0, self.y0)
+        return sa * np.sqrt(p) * ea, sb * (re + 1j * im) * eb
 
     def amplitudes(self, t) -> tuple[np.ndarray, np.ndarray]:
         """``A(t)`` and ``B(t)`` at the times ``t`` (any real times), in closed form."""
