@@ -12,6 +12,7 @@ parts:
       - file: book/05_multiscale
       - file: book/06_parameter_studies
       - file: book/07_beyond
+      - file: book/08_your_pendulum
   - caption: Interactive
     chapters:
       - file: book/explore
