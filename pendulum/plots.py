@@ -647,8 +647,8 @@ def comparison(
         numerical,
         ax=axes[0],
         t_range=t_range,
-        label="numerics",
-        title=f"numerical, $0\\leq t\\leq{numerical.t_max:.0f}$",
+        label=f"numerics, $0\\leq t\\leq{numerical.t_max:.0f}$",
+        title="numerical",
         lw=0.15,
     )
     trajectory(
@@ -656,8 +656,8 @@ def comparison(
         ax=axes[1],
         t_range=t_range,
         color=COLORS.get(source, COLORS["multiscale"]),
-        label=f"analytical ({theory_name})",
-        title=f"analytical, $0\\leq t\\leq{analytical.t_max:.0f}$",
+        label=f"{theory_name}, $0\\leq t\\leq{analytical.t_max:.0f}$",
+        title="analytical",
         lw=0.15,
     )
     lim = max(max(abs(v) for v in ax.get_xlim() + ax.get_ylim()) for ax in axes[:2])
@@ -983,6 +983,13 @@ def sweep(
     sources = table.sources if sources is None else sources
     curves = curves or {}
     x = table.values
+    if "numerics" in sources:
+        y = table.get(quantity, "numerics")
+        if absolute:
+            y = np.abs(y)
+        ax.plot(
+            x, y, "o", color=COLORS["numerics"], mfc="none", mew=1.1, zorder=3, label="numerics"
+        )
     for src in sources:
         if src == "numerics":
             continue
@@ -1007,21 +1014,6 @@ def sweep(
             color=COLORS.get(src, PALETTE["purple"]),
             lw=1.6,
             label=_SOURCE_LABEL.get(src, src),
-        )
-    if "numerics" in sources:
-        y = table.get(quantity, "numerics")
-        if absolute:
-            y = np.abs(y)
-        model = _SOURCE_LABEL.get(getattr(table, "model", ""), "")
-        ax.plot(
-            x,
-            y,
-            "o",
-            color=COLORS["numerics"],
-            mfc="none",
-            mew=1.1,
-            zorder=3,
-            label=f"numerics ({model})" if model else "numerics",
         )
     if guide is not None:
         gx, gy, glabel = guide
