@@ -4,6 +4,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 
 import pendulum
 from pendulum import slowflow
@@ -165,3 +167,41 @@ def test_tiny_kappa_is_the_small_kappa_limit():
         assert getattr(a, f) == pytest.approx(getattr(b, f), rel=1e-4, abs=1e-9)
     # T scales like kappa^(-1/2) there.
     assert a.period / b.period == pytest.approx(1e-44, rel=1e-6)
+
+
+_amp = st.floats(-0.35, 0.35).filter(lambda v: abs(v) > 1e-3)
+
+
+@settings(max_examples=25, deadline=None)
+@given(kappa=st.floats(1e-3, 0.9), x0=_amp, y0=_amp)
+def test_closed_form_is_the_integrated_flow_anywhere(kappa, x0, y0):
+    assume(x0 * x0 + y0 * y0 < 0.24)
+    T = slowflow.period(kappa, x0, y0)
+    t = np.linspace(0, 1.1 * T, 301)
+    A, B = slowflow.solve(kappa, x0, y0, t)
+    Ai, Bi = _integrate(kappa, x0, y0, t)
+    scale = math.hypot(x0, y0)
+    assert np.max(np.abs(A - Ai)) < 1e-7 * scale and np.max(np.abs(B - Bi)) < 1e-7 * scale
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    log_kappa=st.floats(-300, math.log10(0.99)),
+    x0=st.one_of(st.just(0.0), st.floats(-0.35, 0.35)),
+    y0=st.one_of(st.just(0.0), st.floats(-0.35, 0.35)),
+    model=st.sampled_from(slowflow.MODELS),
+)
+def test_predict_is_finite_or_says_why(log_kappa, x0, y0, model):
+    """Never NaN, never a bare traceback: a finite record or a ValueError naming the input."""
+    kappa = 10.0**log_kappa
+    try:
+        m = slowflow.predict(kappa, x0, y0, model=model)
+    except ValueError as exc:
+        msg = str(exc)
+        assert any(name in msg for name in ("kappa", "x0", "y0")), msg
+        assert "np.float" not in msg
+        return
+    for v in m.as_dict().values():
+        assert v is None or math.isfinite(v)
+    if m.period is not None:  # T = pi/|delta sigma| (delta sigma may be of either sign)
+        assert m.period > 0 and m.period == pytest.approx(math.pi / abs(m.delta_sigma))

@@ -193,6 +193,10 @@ def hamiltonian(A, B, delta, *, model: str = "reduced"):
 class Orbit:
     """The slow flow's orbit for a release from rest, in closed form.
 
+    The orbit is computed in units of the conserved action ``N = x0² + y0²``:
+    ``p = |A|²/N``, time ``N t`` and detuning ``δ/N``, so that neither tiny
+    amplitudes nor tiny κ under- or overflow.
+
     Attributes
     ----------
     kappa, x0, y0 : float
@@ -204,15 +208,15 @@ class Orbit:
     N : float
         ``|A|² + |B|²``, conserved.
     p0, p1, p2 : float
-        ``|A(0)|² = x0²`` and the other two roots of the cubic
+        In units of ``N``: ``x0²/N`` and the other two roots of the cubic
         ``(dp/dt)² = 8 g δ (p − p0)(p1 − p)(p − p2)``.
     dp : float
-        ``p1 − p0``, the exchange of ``|A|²`` (kept apart: it can be far below
-        the round-off of ``p1``).
+        ``p1 − p0`` (units of ``N``), the exchange of ``|A|²``, kept apart: it
+        can be far below the round-off of ``p1``.
     m, m1 : float
         Elliptic parameter ``m = (p1 − p0)/(p1 − p2)`` and ``1 − m``.
     nu : float
-        ``dw/dt = sqrt(2 g δ (p1 − p2))``.
+        ``dw/dt = N sqrt(2 g (δ/N) (p1 − p2))`` (physical time).
     K : float
         ``K(m)``.
     period : float
@@ -238,6 +242,8 @@ class Orbit:
     period: float
     omega_a: float
     omega_b: float
+    _nu_n: float
+    _period_n: float
     _pi_complete: float
     _coef: Coefficients
 
@@ -262,26 +268,28 @@ class Orbit:
         phase (``ω_a T`` grows like ``κ^(−1/2)``); the periodic parts stay exact.
         """
         t = np.asarray(t, dtype=float)
-        T = self.period
-        j = np.floor(t / T)
-        tau = t - j * T
-        w = np.clip(self.nu * (tau - T / 2), -self.K, self.K)
+        Tn, nu = self._period_n, self._nu_n
+        j = np.floor(t / self.period)
+        tau = np.clip(self.N * t - j * Tn, 0.0, Tn)  # time since the last release, units 1/N
+        w = np.clip(nu * (tau - Tn / 2), -self.K, self.K)
         p, sn, cn, dn, pi = self._half(w)
         c = self._coef
+        dn_ = self.delta / self.N  # detuning in units of N
         # arg A - omega_a t = -delta p0 (int_0^t dt/p - t <1/p>), with
         # int_0^tau dt/p = pi / (nu p1) and <1/p> = 2 Pi(n|m) / (nu p1 T).
-        periodic = (pi - 2 * self._pi_complete * tau / T) / (self.nu * self.p1)
-        ea = np.exp(-1j * self.delta * self.p0 * periodic)
-        k = self.delta / (2 * c.coupling)
+        periodic = (pi - 2 * self._pi_complete * tau / Tn) / (nu * self.p1)
+        ea = np.exp(-1j * dn_ * self.p0 * periodic)
+        k = dn_ / (2 * c.coupling)
         dp = self.dp
         # B e^{-i arg A} = sqrt(q) e^{i psi/2}: real part sqrt((p1 - p)(p - p2)/p), positive
         # in the first half period, imaginary part sqrt(k (p - p0)/p) >= 0; it changes
         # sign from one period to the next, which e^{-i pi t/T} undoes.
         re = -sn * dn * np.sqrt(dp * (self.p1 - self.p2) / p)
         im = cn * np.sqrt(k * dp / p)
-        eb = ea * np.exp(-1j * math.pi * tau / T)
+        eb = ea * np.exp(-1j * math.pi * tau / Tn)
         # A -> -A and B -> -B are symmetries of the flow: the signs of the release.
-        sa, sb = math.copysign(1.0, self.x0), math.copysign(1.0, self.y0)
+        r = math.sqrt(self.N)
+        sa, sb = math.copysign(r, self.x0), math.copysign(r, self.y0)
         return sa * np.sqrt(p) * ea, sb * (re + 1j * im) * eb
 
     def amplitudes(self, t) -> tuple[np.ndarray, np.ndarray]:
@@ -315,16 +323,26 @@ def orbit(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Orbi
         )
     delta = detuning(kappa)
     g = coef.coupling
-    k = delta / (2 * g)
-    p0, q0 = x0 * x0, y0 * y0
-    N = p0 + q0
+    r = math.hypot(x0, y0)
+    N = r * r
+    # Units of N: p0 + q0 = 1 (to round-off), detuning delta/N, time N t.
+    p0, q0 = (x0 / r) ** 2, (y0 / r) ** 2
+    for name, v, w in (("x0", x0, p0), ("y0", y0, q0)):
+        if w < 2.3e-308:
+            raise ValueError(
+                f"{name} = {plain(v)} is too small against the other amplitude for double "
+                f"precision: ({name}/sqrt(x0**2 + y0**2))**2 underflows. Use {name} = 0 for a "
+                "release on an axis"
+            )
+    Nn = p0 + q0
+    k = delta / N / (2 * g)
     # Roots of p^2 - (N - k) p - k p0 = 0 without cancellation (p1 p2 = -k p0).
-    disc = math.sqrt((N - k) ** 2 + 4 * k * p0)
-    if N >= k:
-        p1 = ((N - k) + disc) / 2
+    disc = math.hypot(Nn - k, 2 * math.sqrt(k * p0))
+    if Nn >= k:
+        p1 = ((Nn - k) + disc) / 2
         p2 = -k * p0 / p1
     else:
-        p2 = ((N - k) - disc) / 2
+        p2 = ((Nn - k) - disc) / 2
         p1 = -k * p0 / p2
     dp = q0 * p1 / (p1 + k)  # p1 - p0, from (p0 - p1)(p0 - p2) = -p0 q0
     p1 = p0 + dp
@@ -332,19 +350,20 @@ def orbit(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Orbi
     m1 = (p0 - p2) / spread
     m = dp / spread
     if m1 < _M1_MIN:
-        x0_min = math.sqrt(_M1_MIN * q0 * q0 / (q0 + k))
+        x0_min = r * math.sqrt(_M1_MIN * q0 * q0 / (q0 + k))
         raise ValueError(
             f"the release x0={plain(x0)}, y0={plain(y0)} is too close to the y axis for the "
             "slow flow in double precision (its period grows like log(1/|x0|) and the "
             f"elliptic parameter 1 - m = {m1:.3g} is below {_M1_MIN:g}); use "
             f"|x0| >= {x0_min:.2g}, or x0 = 0 for a release on the axis (no modulation)"
         )
-    nu = math.sqrt(2 * g * spread) * math.sqrt(delta)  # no underflow at tiny delta
+    nu_n = math.sqrt(2 * g * spread) * math.sqrt(delta / N)
     K = float(ellipkm1(m1))
-    T = 2 * K / nu
+    Tn = 2 * K / nu_n
     n = dp / p1
     pi_c = float(elliprf(0.0, m1, 1.0) + n / 3 * elliprj(0.0, m1, 1.0, p0 / p1))
-    omega_a = -coef.self_phase * N - delta * p0 * (2 * pi_c / (nu * p1)) / T
+    omega_a_n = -coef.self_phase * Nn - (delta / N) * p0 * (2 * pi_c / (nu_n * p1)) / Tn
+    T = Tn / N
     return Orbit(
         kappa=kappa,
         x0=x0,
@@ -358,11 +377,13 @@ def orbit(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Orbi
         dp=dp,
         m=m,
         m1=m1,
-        nu=nu,
+        nu=nu_n * N,
         K=K,
         period=T,
-        omega_a=omega_a,
-        omega_b=omega_a + math.pi / T,
+        omega_a=omega_a_n * N,
+        omega_b=omega_a_n * N + math.pi / T,
+        _nu_n=nu_n,
+        _period_n=Tn,
         _pi_complete=pi_c,
         _coef=coef,
     )
@@ -508,7 +529,7 @@ def predict(
     meta.update(
         omega_a=float(omega_a), omega_b=float(omega_b), coefficients_a=ca, coefficients_b=cb
     )
-    ds = (omega_b - omega_a) + (kb - ka) * omega_m
+    ds = math.pi / T + (kb - ka) * omega_m  # omega_b - omega_a = pi/T exactly
     return Modulation(
         sigma_x=float(sx),
         sigma_x_side=float(sx + shift * omega_m),
