@@ -37,8 +37,9 @@ FIGURE_CALL = re.compile(
     r"|\bsubplots\("
 )
 
-#: Tags that take a cell and its outputs off the page: such cells show no figure.
-HIDDEN = {"remove-cell", "remove-output"}
+#: Tags that take a cell and its outputs off the page, or keep it from running (a
+#: student's stub shown as code): such cells show no figure.
+HIDDEN = {"remove-cell", "remove-output", "skip-execution"}
 
 
 @dataclass(frozen=True)

@@ -124,7 +124,9 @@ def _bad_alt(alt: str | None) -> str | None:
     if alt is None or not alt.strip():
         return "no alt text"
     a = alt.strip()
-    if re.search(r"[\\/]|\.(?:png|jpe?g|svg|gif|webp)\b", a, re.I):
+    if re.search(r"_images/|^\.{0,2}/|\.(?:png|jpe?g|svg|gif|webp)$", a, re.I) or (
+        " " not in a and re.search(r"[\\/]", a)
+    ):
         return f"alt text is a file path: {a[:70]!r}"
     words = re.findall(r"[^\W\d_]{2,}", a)
     if len(words) < 3:
@@ -184,6 +186,8 @@ def test_figure_cells_are_captioned_named_figures(page):
     """Source side: each figure cell carries a caption, a fig- name and alt text."""
     bad = []
     for cell, _ in _image_figure_cells(page):
+        if re.search(r"\bglue\(", cell.source):
+            continue  # shown by a {glue:figure} directive, which carries the caption and name
         md = cell.metadata.get("mystnb", {})
         fig, img = md.get("figure", {}), md.get("image", {})
         problems = []

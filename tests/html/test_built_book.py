@@ -310,7 +310,15 @@ _OVERFLOW = """
     out.push(`${name} (right edge ${Math.round(r.right)} px)`);
     if (out.length >= 8) break;
   }
-  return out.length ? out : [`page ${document.documentElement.scrollWidth} px wide`];
+  if (out.length) return out;
+  // Nothing sticks out on its own: name what reaches furthest right, scrolling box or not.
+  const far = [...document.querySelectorAll("body *")]
+    .map((el) => [el, el.getBoundingClientRect().right])
+    .filter(([, right]) => right > w + 1)
+    .sort((a, b) => b[1] - a[1]).slice(0, 5)
+    .map(([el, right]) => `${el.tagName.toLowerCase()}.${String(el.className).trim()
+      .split(/\\s+/).join(".")} (right edge ${Math.round(right)} px)`);
+  return [`page ${document.documentElement.scrollWidth} px wide`, ...far];
 }
 """
 
