@@ -34,6 +34,7 @@ from typing import Any
 
 import numpy as np
 
+from . import spectral as _spectral
 from .params import Params, check_finite, check_positive
 from .records import Modulation, Trajectory
 from .simulation import DEFAULT_GAMMA, simulate
@@ -207,6 +208,30 @@ class ExplorerResult:
         return out
 
 
+def _measure(traj: Trajectory, damping: float, res: ExplorerResult) -> Modulation | None:
+    """``modulation(traj)``; a damped record too long for it is measured on its usable start.
+
+    :func:`pendulum.modulation` refuses a record over which the amplitude decays
+    by more than ``exp(-MAX_DECAY)``; the explorer then measures the first
+    ``MAX_DECAY / damping`` of it if that holds two modulation periods, and
+    otherwise shows the motion without numerical lines, saying why.
+    """
+    try:
+        return modulation(traj)
+    except ValueError as exc:
+        if not damping:
+            raise
+        t_use = getattr(_spectral, "MAX_DECAY", 1.0) / damping
+        if t_use < 2 * (res.t_reference or math.inf) or t_use >= traj.t_max:
+            res.notes.append(f"numerics: no lines measured ({exc})")
+            return None
+        res.notes.append(
+            f"numerics measured over t = 0 … {t_use:.4g}, where damping β = {damping:g} lets "
+            "the amplitude decay by at most a factor e"
+        )
+        return modulation(traj.window(0.0, t_use))
+
+
 def _reference(predictions: dict[str, Prediction], kappa: float) -> tuple[float, str]:
     """The unit of the time span: the best predicted T, and where it came from.
 
@@ -311,7 +336,7 @@ def compute(
         t0 = time.perf_counter()
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            res.numerics = modulation(traj)
+            res.numerics = _measure(traj, damping, res)
         res.notes.extend(str(w.message) for w in caught)
         res.timings["modulation"] = time.perf_counter() - t0
         if overlays:

@@ -24,9 +24,8 @@ from conftest import requires_heyoka
 import pendulum
 from pendulum.cli import main
 
-pytestmark = pytest.mark.simulates
 
-
+@pytest.mark.simulates
 def test_simulate_prints_numerics_beside_predictions(capsys):
     code = main(["simulate", "--kappa", "0.01", "--x0", "0.04", "--y0", "0.08",
                  "--t-max", "3000", "--length", "1.0"])  # fmt: skip
@@ -45,6 +44,7 @@ def test_simulate_prints_numerics_beside_predictions(capsys):
     assert float(m.group(2)) == pytest.approx(expected * math.sqrt(1.0 / 9.81), rel=1e-3)
 
 
+@pytest.mark.simulates
 def test_simulate_writes_csv_and_plot(tmp_path, capsys):
     csv, png = tmp_path / "t.csv", tmp_path / "t.png"
     code = main(["simulate", "--kappa", "0.02", "--x0", "0.05", "--y0", "0.1", "--t-max",
@@ -159,6 +159,7 @@ def _cli(backend, t_max):
     ]  # fmt: skip
 
 
+@pytest.mark.simulates
 @pytest.mark.parametrize(
     "backend, t_max",
     [pytest.param("heyoka", 5e7, marks=requires_heyoka), ("scipy", 2e5)],
@@ -188,6 +189,7 @@ print("finished", flush=True)
 """
 
 
+@pytest.mark.simulates
 @pytest.mark.parametrize(
     "backend, model, kappa, t",
     [

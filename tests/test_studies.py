@@ -15,7 +15,8 @@ import pendulum
 from pendulum import studies
 from pendulum.records import MODULATION_FIELDS, Modulation
 
-pytestmark = pytest.mark.simulates
+#: The tests marked `simulates` run again on the scipy fallback (make test-no-heyoka).
+simulates = pytest.mark.simulates
 
 
 def _modulation(**fields):
@@ -119,6 +120,7 @@ def test_theory_without_answer_is_recorded_as_missing():
     assert table.get("delta_sigma", "picky")[1] == 0.05
 
 
+@simulates
 def test_two_theory_callables_give_two_columns():
     # multiscale.predict and slowflow.predict share a __name__: both must be kept
     from pendulum import multiscale, slowflow
@@ -141,6 +143,7 @@ def test_two_theories_with_one_name_are_refused():
         studies.sweep([0.05], 0.03, 0.06, theories=(predict, other))
 
 
+@simulates
 def test_a_record_too_short_for_its_period_is_noted():
     # t_cap = 100 holds well under one modulation period (T is about 130 at κ = 0.05)
     table = studies.sweep([0.05], 0.03, 0.06, theories=(), t_min=100, t_cap=100)
@@ -154,6 +157,7 @@ def test_a_record_too_short_for_its_period_is_noted():
     assert m.period is None or m.period > 0
 
 
+@simulates
 def test_kappa_zero_has_no_modulation():
     table = studies.sweep([0.0], 0.02, 0.04, theories=(), t_cap=2500)
     m = table.records["numerics"][0]
@@ -202,6 +206,7 @@ def example():
     return run, pendulum.modulation(run).period
 
 
+@simulates
 def test_snapshot_ellipse_passes_through_the_bob(example):
     run, T = example
     snaps = studies.evolution_snapshots(run, [0.0, T / 4, T, 1.5 * T])
@@ -269,6 +274,7 @@ def test_compare_models_rod_against_reduced():
     assert cmp.relative_deviation < 0.05
 
 
+@simulates
 def test_planar_frequencies_against_single_runs_and_small_amplitude_limits():
     amps = np.array([0.05, 0.1])
     w = studies.planar_frequencies(amps, model="reduced", t_max=1000.0)

@@ -20,8 +20,6 @@ from pendulum import widgets  # noqa: E402
 from pendulum.explorer import compute  # noqa: E402
 from pendulum.widgets import Explorer  # noqa: E402
 
-pytestmark = pytest.mark.simulates
-
 PNG = b"\x89PNG\r\n\x1a\n"
 #: Short modulation periods (T ≈ 130-250) keep every update quick, on either backend.
 FAST = dict(kappa=0.03, alpha=0.03, ratio=2.0, periods=3.0)
@@ -100,6 +98,7 @@ def _decode(png):
 
 
 # ------------------------------------------------------ consistent changes
+@pytest.mark.simulates  # the explorer on the scipy fallback too
 def test_raising_kappa_shortens_T_as_the_package_predicts(ex):
     t_low = ex.values
     x_before = _band(ex.lines["x_band"]) if ex.lines["x_band"].get_visible() else None

@@ -24,7 +24,6 @@ import sys
 import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from importlib import import_module
 
 import numpy as np
 
@@ -79,12 +78,10 @@ def _predictors(theories) -> dict[str, Predictor]:
 
 def _registry_name(fn) -> str | None:
     """The registry name of a theory whose module-level ``predict`` is ``fn``."""
+    where = (getattr(fn, "__module__", None), getattr(fn, "__name__", None))
     for name in theory_names():
         th = get_theory(name)
-        if (
-            not th.options
-            and getattr(import_module(f"pendulum.{th.module}"), "predict", None) is fn
-        ):
+        if not th.options and where == (f"pendulum.{th.module}", "predict"):
             return name
     return None
 
