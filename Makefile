@@ -5,7 +5,7 @@
 #   make check-html  check the built book in headless Chromium (after make book)
 #   make bench       benchmarks (print timings and ratios; never fail on timing)
 #   make lint        ruff check + ruff format --check
-#   make exercises   student copies of the exercise notebooks in _build/exercises
+#   make exercises   student copies of the exercise notebooks in book/exercises/student
 #   make install     only create .venv and install requirements.txt into it
 #
 # Everything runs in the virtual environment $(VENV), created with $(PYTHON) (3.11+)
@@ -112,7 +112,7 @@ format: $(STAMP)
 	$(BIN)/ruff format .
 
 exercises: $(STAMP)
-	$(PY) scripts/make_student_notebooks.py book/exercises _build/exercises
+	$(PY) scripts/make_student_notebooks.py book/exercises book/exercises/student
 
 clean:
 	rm -rf _build

@@ -22,7 +22,7 @@ exclude_patterns:
   - pendulum
   - book/_vendor
   - book/_ext
-  - book/exercises
+  - book/exercises/student # committed student copies (launch buttons); not pages
   - "**/node_modules"
   - venv
   - "*.egg-info"
@@ -74,6 +74,7 @@ sphinx:
     - sphinx_exercise
   local_extensions:
     asset_fixes: book/_ext # duplicate scripts, CDN stylesheet in outputs (see the module)
+    student_copies: book/_ext # student copies of the exercise notebooks: download, launch
   config:
     exercise_style: solution_follow_exercise
     bibtex_reference_style: author_year # {cite:t} "Nayfeh and Mook [1995]", {cite:p} "[Nayfeh and Mook, 1995]"

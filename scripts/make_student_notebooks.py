@@ -28,10 +28,22 @@ outputs after an exercise would give away its result, and students run the
 notebook themselves. The script checks its own output and fails (exit status 1)
 if a marker or a line of solution code is left.
 
+The student copy starts with a note and a code cell (tagged ``install``) that
+installs the course's package with pip when it is not importable (Colab,
+Binder). Its URL is ``repository.url`` and ``repository.branch`` of the book's
+``_config.yml``: the one place the repository's address is written, used by
+the book's launch buttons too.
+
+The book's build makes the same copies (``book/_ext/student_copies.py`` calls
+:func:`build`) and offers them for download on each exercise page; the
+committed copies in ``book/exercises/student/`` (``make exercises``) are what
+the launch buttons open, and ``tests/test_student_notebooks.py`` checks that
+they are current.
+
 Usage::
 
-    python scripts/make_student_notebooks.py [SRC ...] [-o DST]
-    python scripts/make_student_notebooks.py book/exercises _build/exercises
+    python scripts/make_student_notebooks.py [SRC ...] [-o DST] [--config _config.yml]
+    python scripts/make_student_notebooks.py book/exercises book/exercises/student
 
 SRC are notebooks or folders of notebooks (default ``book/exercises``); DST is
 the output folder (default ``_build/student``). Without ``-o``, the last of two
@@ -62,6 +74,35 @@ ANSWER = "*Your answer:* …"
 
 DEFAULT_SRC = Path("book/exercises")
 DEFAULT_DST = Path("_build/student")
+DEFAULT_CONFIG = Path(__file__).resolve().parents[1] / "_config.yml"
+INSTALL = """\
+# Colab, Binder: install the course's package if it is not installed yet.
+import importlib.util
+import subprocess
+import sys
+
+if importlib.util.find_spec("pendulum") is None:
+    subprocess.check_call([sys.executable, "-m", "pip", "install", "--quiet", {spec!r}])"""
+
+
+def repository_url(config: Path | str = DEFAULT_CONFIG) -> tuple[str, str]:
+    """``(url, branch)`` of the course's repository, from the book's ``_config.yml``."""
+    import yaml
+
+    with open(config, encoding="utf-8") as fh:
+        repo = (yaml.safe_load(fh) or {}).get("repository") or {}
+    url = str(repo.get("url", "")).strip().rstrip("/")
+    if not url.startswith("https://"):
+        raise ValueError(f"repository.url in {config} must be an https URL, got {url!r}")
+    return url, str(repo.get("branch", "main")).strip() or "main"
+
+
+def install_cell(url: str, branch: str = "main"):
+    """The first code cell of a student copy: pip-installs the package when missing."""
+    spec = f"pendulum @ git+{url}@{branch}"
+    cell = nbformat.v4.new_code_cell(INSTALL.format(spec=spec))
+    cell.metadata["tags"] = ["install"]
+    return cell
 
 
 class MarkerError(ValueError):
@@ -120,11 +161,14 @@ def _set_tags(cell, tags: list[str]) -> None:
         cell.metadata.pop("tags", None)
 
 
-def make_student_notebook(nb, name: str = "notebook"):
+def make_student_notebook(nb, name: str = "notebook", repository: tuple[str, str] | None = None):
     """The student copy of an instructor notebook.
 
-    Returns ``(student_nb, removed_lines, n_stubs)``; the input is not changed.
+    ``repository`` is ``(url, branch)`` for the install cell; default: from
+    ``_config.yml`` (:func:`repository_url`). Returns ``(student_nb,
+    removed_lines, n_stubs)``; the input is not changed.
     """
+    url, branch = repository if repository is not None else repository_url()
     nb = copy.deepcopy(nb)
     label = None
     removed: list[str] = []
@@ -166,7 +210,8 @@ def make_student_notebook(nb, name: str = "notebook"):
         cell.outputs = []
         cell.execution_count = None
         cell.metadata.pop("execution", None)
-    nb.cells.insert(1 if nb.cells else 0, nbformat.v4.new_markdown_cell(NOTE))
+    at = 1 if nb.cells else 0
+    nb.cells[at:at] = [nbformat.v4.new_markdown_cell(NOTE), install_cell(url, branch)]
     return nb, removed, n_stubs
 
 
@@ -216,36 +261,55 @@ def _notebooks(sources: list[Path]) -> list[Path]:
     return out
 
 
+def build(sources, dst, *, config: Path | str = DEFAULT_CONFIG, log=print) -> int:
+    """Write the student copy of every notebook in ``sources`` into ``dst``.
+
+    Returns 0, or 1 if a notebook has broken markers or leaks a solution (that
+    notebook is then not written; the message goes to ``log``).
+    """
+    repository = repository_url(config)
+    dst = Path(dst)
+    dst.mkdir(parents=True, exist_ok=True)
+    status = 0
+    for path in _notebooks([Path(s) for s in sources]):
+        nb = nbformat.read(path, as_version=4)
+        try:
+            student, removed, n = make_student_notebook(nb, path.name, repository)
+        except MarkerError as exc:
+            log(f"make_student_notebooks: {exc}")
+            status = 1
+            continue
+        bad = leaks(student, removed, nb)
+        if bad:
+            log(f"make_student_notebooks: {path}: solution left: {bad}")
+            status = 1
+            continue
+        nbformat.validate(student)
+        out = dst / path.name
+        nbformat.write(student, out)
+        log(f"{out}: {n} exercise cell(s) stubbed")
+    return status
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("paths", nargs="*", type=Path, help="notebooks or folders, then DST")
     parser.add_argument("-o", "--output", type=Path, default=None, help="output folder")
+    parser.add_argument(
+        "--config", type=Path, default=DEFAULT_CONFIG, help="the book's _config.yml (repository)"
+    )
     args = parser.parse_args(argv)
     paths, dst = list(args.paths), args.output
     if dst is None and len(paths) >= 2 and paths[-1].suffix != ".ipynb":
         dst = paths.pop()
     dst = dst or DEFAULT_DST
     sources = paths or [DEFAULT_SRC]
-    dst.mkdir(parents=True, exist_ok=True)
-    status = 0
-    for path in _notebooks(sources):
-        nb = nbformat.read(path, as_version=4)
-        try:
-            student, removed, n = make_student_notebook(nb, path.name)
-        except MarkerError as exc:
-            print(f"make_student_notebooks: {exc}", file=sys.stderr)
-            status = 1
-            continue
-        bad = leaks(student, removed, nb)
-        if bad:
-            print(f"make_student_notebooks: {path}: solution left: {bad}", file=sys.stderr)
-            status = 1
-            continue
-        nbformat.validate(student)
-        out = dst / path.name
-        nbformat.write(student, out)
-        print(f"{out}: {n} exercise cell(s) stubbed")
-    return status
+
+    def log(message):
+        stream = sys.stderr if message.startswith("make_student_notebooks:") else sys.stdout
+        print(message, file=stream)
+
+    return build(sources, dst, config=args.config, log=log)
 
 
 if __name__ == "__main__":

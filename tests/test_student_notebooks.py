@@ -6,8 +6,10 @@ tagged ``solution``) and their executed outputs (for ``pytest --nbval``).
 ``scripts/make_student_notebooks.py`` writes the student copies. Here we check,
 independently of the script's own parsing, that no solution code is left in
 them, that every stub raises ``NotImplementedError`` and that nothing else
-fails when a student copy is run as it is, and that the instructor notebooks
-run without an error.
+fails when a student copy is run as it is, that the instructor notebooks
+run without an error, that the install cell uses the repository URL of
+``_config.yml``, and that the committed copies in ``book/exercises/student/``
+(which the launch buttons open) are those the script makes now.
 """
 
 from __future__ import annotations
@@ -27,6 +29,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 EXERCISES = ROOT / "book" / "exercises"
 SCRIPT = ROOT / "scripts" / "make_student_notebooks.py"
+COMMITTED = EXERCISES / "student"
 NOTEBOOKS = sorted(EXERCISES.glob("*.ipynb"))
 NAMES = [p.name for p in NOTEBOOKS]
 LEVELS = ("high school", "first-year", "advanced undergraduate")
@@ -117,7 +120,9 @@ def executed(student_dir):
 
 # --------------------------------------------------------- the instructor copies
 def test_there_are_exercise_notebooks():
-    assert len(NOTEBOOKS) >= 3, NAMES
+    """One notebook beside each chapter 1-7, named after it."""
+    assert len(NOTEBOOKS) >= 7, NAMES
+    assert [n[:2] for n in NAMES[:7]] == [f"0{i}" for i in range(1, 8)], NAMES
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -132,7 +137,15 @@ def test_page_skeleton_and_level(name):
         assert a in heads and b in heads and heads.index(a) < heads.index(b), heads
     assert _n_blocks(nb) >= 3, "at least three exercises"
     checks = [c for c in nb.cells if "check" in c.metadata.get("tags", [])]
-    assert len(checks) >= 3 and all("assert" in c.source for c in checks), "graded checks"
+    assert len(checks) >= 3, "checks"
+    for c in checks:
+        assert re.search(r'exercises\.check\("\d+\.\d+"', c.source), c.source
+    chapter = int(name[:2])
+    ids = re.findall(r'exercises\.check\("(\d+)\.\d+"', "\n".join(c.source for c in checks))
+    assert ids and all(int(i) == chapter for i in ids), "a notebook's exercises are its chapter's"
+    heads = re.findall(r"^### Exercise (\d+)\.(\d+)", md, re.MULTILINE)
+    assert all(int(c) == chapter for c, _ in heads), heads
+    assert [int(n) for _, n in heads] == sorted(int(n) for _, n in heads), "numbered in order"
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -199,27 +212,74 @@ def test_every_exercise_is_a_stub_and_outputs_are_cleared(student_dir, name):
         if c.cell_type == "code":
             assert c.outputs == [] and c.execution_count is None
     # Every cell survives, in order (solutions become stubs or answer placeholders).
-    assert len(student.cells) == len(instructor.cells) + 1  # plus the note at the top
+    # plus the note and the install cell at the top
+    assert len(student.cells) == len(instructor.cells) + 2
     assert student.cells[0].source == instructor.cells[0].source
-    assert [c.cell_type for c in student.cells[2:]] == [c.cell_type for c in instructor.cells[1:]]
+    assert [c.cell_type for c in student.cells[3:]] == [c.cell_type for c in instructor.cells[1:]]
+
+
+def _config_repository():
+    import yaml
+
+    repo = yaml.safe_load((ROOT / "_config.yml").read_text())["repository"]
+    return repo["url"].rstrip("/"), repo.get("branch", "main")
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_install_cell_uses_the_configured_repository(student_dir, name):
+    """The first code cell installs the package from the URL set in _config.yml (and only there)."""
+    url, branch = _config_repository()
+    student = nbformat.read(student_dir / name, as_version=4)
+    first = next(c for c in student.cells if c.cell_type == "code")
+    assert "install" in first.metadata.get("tags", [])
+    assert f"git+{url}@{branch}" in first.source and 'find_spec("pendulum")' in first.source
+    instructor = (EXERCISES / name).read_text()
+    assert url not in instructor, "the URL is written once, in _config.yml"
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_committed_student_copies_are_current(student_dir, name):
+    """book/exercises/student/ (opened by the launch buttons) is what the script makes now."""
+    fresh = nbformat.read(student_dir / name, as_version=4)
+    path = COMMITTED / name
+    assert path.exists(), f"run `make exercises` to write {path.relative_to(ROOT)}"
+    committed = nbformat.read(path, as_version=4)
+    assert [(c.cell_type, c.source, c.metadata.get("tags", [])) for c in committed.cells] == [
+        (c.cell_type, c.source, c.metadata.get("tags", [])) for c in fresh.cells
+    ], f"{path.relative_to(ROOT)} is out of date: run `make exercises`"
+
+
+def test_no_stray_student_copies():
+    assert sorted(p.name for p in COMMITTED.glob("*.ipynb")) == NAMES
 
 
 @pytest.mark.slow  # runs every notebook in a fresh kernel (two at a time)
 @pytest.mark.parametrize("name", NAMES)
 def test_student_copy_raises_only_not_implemented_error(executed, name):
+    """Run top to bottom, a student copy fails only with its stubs' NotImplementedError.
+
+    A stub raises in its own cell, or (a function whose body is the stub) in the next
+    code cell, the check that calls it; the message names an exercise (its own, or an
+    earlier one whose function the cell calls first). Nothing fails before the first stub.
+    """
     result = executed[("student", name)]
     if isinstance(result, Exception):
         pytest.fail(f"the student copy of {name} failed to run: {result}")
-    errors = []
-    for i, cell in enumerate(result.cells):
-        if cell.cell_type != "code":
-            continue
-        names = [o.ename for o in cell.outputs if o.output_type == "error"]
-        errors.extend((i, e) for e in names)
-        if "exercise" in cell.metadata.get("tags", []):
-            assert names == ["NotImplementedError"], f"stub cell {i} must raise it: {names}"
-    other = [(i, e) for i, e in errors if e != "NotImplementedError"]
+    code = [(i, c) for i, c in enumerate(result.cells) if c.cell_type == "code"]
+    errors = {i: [o for o in c.outputs if o.output_type == "error"] for i, c in code}
+    other = [
+        (i, o.ename) for i, outs in errors.items() for o in outs if o.ename != "NotImplementedError"
+    ]
     assert not other, f"errors other than NotImplementedError (cell, name): {other}"
+    stubs = [k for k, (i, c) in enumerate(code) if "exercise" in c.metadata.get("tags", [])]
+    first = code[stubs[0]][0]
+    assert not any(errors[i] for i, _ in code if i < first), "an error before the first stub"
+    for k in stubs:
+        i, cell = code[k]
+        raised = errors[i] or (errors[code[k + 1][0]] if k + 1 < len(code) else [])
+        assert raised, f"stub cell {i} raises NotImplementedError neither itself nor in its check"
+        # its own stub, or an earlier one whose function it calls first
+        assert all(o.evalue.startswith("Exercise ") for o in raised), [o.evalue for o in raised]
 
 
 # --------------------------------------------------------------- the script itself
@@ -229,6 +289,23 @@ def script():
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod
+
+
+REPO = ("https://example.org/course", "main")
+
+
+def test_install_cell_and_config(script, tmp_path):
+    cfg = tmp_path / "_config.yml"
+    cfg.write_text("repository:\n  url: https://github.com/o/r/\n  branch: dev\n")
+    assert script.repository_url(cfg) == ("https://github.com/o/r", "dev")
+    cfg.write_text("repository:\n  url: ''\n")
+    with pytest.raises(ValueError, match="repository.url"):
+        script.repository_url(cfg)
+    nb = _nb(nbformat.v4.new_markdown_cell("# Title"))
+    student, _, _ = script.make_student_notebook(nb, repository=("https://github.com/o/r", "dev"))
+    assert student.cells[2].metadata["tags"] == ["install"]
+    assert "pendulum @ git+https://github.com/o/r@dev" in student.cells[2].source
+    compile(student.cells[2].source, "install", "exec")
 
 
 def _nb(*cells):
@@ -246,7 +323,7 @@ def test_stub_keeps_indentation_hint_and_exercise_number(script):
             "    # --- end solution ---\n\nprint(f(2))"
         ),
     )
-    student, removed, n = script.make_student_notebook(nb)
+    student, removed, n = script.make_student_notebook(nb, repository=REPO)
     assert n == 1 and removed == ["    y = x * x", "    return y"]
     src = student.cells[-1].source
     assert src.splitlines()[1] == '    raise NotImplementedError("Exercise 4.2: square it")'
@@ -263,8 +340,8 @@ def test_whole_cells_tagged_solution(script):
         nbformat.v4.new_code_cell("# Plot x(t).\nplt.plot(t, x)", metadata={"tags": ["solution"]}),
         nbformat.v4.new_markdown_cell("The answer is 42.", metadata={"tags": ["solution"]}),
     )
-    student, removed, n = script.make_student_notebook(nb)
-    code, answer = student.cells[2], student.cells[3]
+    student, removed, n = script.make_student_notebook(nb, repository=REPO)
+    code, answer = student.cells[3], student.cells[4]
     assert (
         code.source == '# Plot x(t).\nraise NotImplementedError("Exercise 1: complete this code")'
     )
@@ -284,7 +361,7 @@ def test_whole_cells_tagged_solution(script):
 )
 def test_unpaired_markers_are_errors(script, source, match):
     with pytest.raises(script.MarkerError, match=match):
-        script.make_student_notebook(_nb(nbformat.v4.new_code_cell(source)))
+        script.make_student_notebook(_nb(nbformat.v4.new_code_cell(source)), repository=REPO)
 
 
 def test_cli_fails_on_a_broken_notebook(tmp_path):

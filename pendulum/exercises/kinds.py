@@ -110,7 +110,8 @@ class Numeric:
         for factor, message in FACTORS:
             if _close(arr, factor * ref, max(self.rtol, 0.02), self.atol):
                 raise Wrong(f"your answer is {message}.")
-        raise Wrong(f"not within {self.rtol:.0%} of the expected value; expected {self.what}.")
+        close = f"within {self.rtol:.0%} of" if self.rtol >= 0.01 else "close enough to"
+        raise Wrong(f"not {close} the expected value; expected {self.what}.")
 
 
 # ------------------------------------------------------------------ choices
@@ -181,30 +182,37 @@ def _plain(expr, allowed: Sequence[str], what: str):
     return expr
 
 
-def _numerically_equal(a, b, names: Sequence[str], proportional: bool = False) -> bool:
-    """a == b (or a = c b with a constant c != 0) at random points, then SymPy to confirm."""
+def _numerically_equal(a, b, names: Sequence[str], proportional: bool = False, state=()) -> bool:
+    """a == b at random points; or, if ``proportional``, a = c b with c != 0 not depending on
+    the ``state`` symbols (c may depend on the parameters: m l² θ'' + ... and θ'' + ...)."""
     import sympy as sp
 
     rng = np.random.default_rng(12)
     syms = [sp.Symbol(n) for n in names]
     fa, fb = sp.lambdify(syms, a, "numpy"), sp.lambdify(syms, b, "numpy")
-    ratios = []
-    for _ in range(6):
-        pt = rng.uniform(0.2, 0.9, len(syms))
-        with np.errstate(all="ignore"):
-            va, vb = complex(fa(*pt)), complex(fb(*pt))
-        if not (np.isfinite(va) and np.isfinite(vb)):
-            continue
-        if proportional:
-            if abs(vb) < 1e-300:
+    is_state = np.array([n in state for n in names], dtype=bool)
+    for _ in range(3):
+        params = rng.uniform(0.2, 0.9, len(syms))
+        ratios = []
+        for _ in range(5):
+            pt = np.where(is_state, rng.uniform(0.2, 0.9, len(syms)), params)
+            if not proportional:
+                params = rng.uniform(0.2, 0.9, len(syms))  # every symbol varies
+            with np.errstate(all="ignore"):
+                va, vb = complex(fa(*pt)), complex(fb(*pt))
+            if not (np.isfinite(va) and np.isfinite(vb)):
                 continue
-            ratios.append(va / vb)
-        elif abs(va - vb) > 1e-9 * (1 + abs(vb)):
-            return False
-    if proportional:
-        if not ratios or abs(ratios[0]) < 1e-12:
-            return False
-        return all(abs(r - ratios[0]) <= 1e-9 * abs(ratios[0]) for r in ratios)
+            if proportional:
+                if abs(vb) < 1e-300:
+                    continue
+                ratios.append(va / vb)
+            elif abs(va - vb) > 1e-9 * (1 + abs(vb)):
+                return False
+        if proportional:
+            if not ratios or abs(ratios[0]) < 1e-12:
+                return False
+            if not all(abs(r - ratios[0]) <= 1e-9 * abs(ratios[0]) for r in ratios):
+                return False
     return True
 
 
@@ -234,10 +242,7 @@ class Symbolic:
         import sympy as sp
 
         if self.proportional:
-            ratio = sp.simplify(expr / ref)
-            if ratio == 0 or any(s.name in self.state for s in ratio.free_symbols):
-                return False
-            return _numerically_equal(expr, ref, self.names, proportional=True)
+            return _numerically_equal(expr, ref, self.names, proportional=True, state=self.state)
         return _numerically_equal(expr, ref, self.names) and sp.simplify(expr - ref) == 0
 
     def __call__(self, answer):

@@ -50,7 +50,7 @@ STORED = {
     "root_0.01_0.04_0.08": (0.0488805, 0.0754351),
     "other_roots_0.01_0.04_0.08": ((0.0203598, 0.2037272), (0.0202699, -0.2027644)),
     # Delta sigma of (0.05125, 0.03, 0.06) (chapter 6's sweep point nearest 0.05), reduced
-    "ds_0.05125_0.03_0.06": 0.024100,
+    "ds_0.05125_0.03_0.06": 0.025286,
     # T in seconds of chapter 7's rig with l = 0.40 m (exact model, same release angles)
     "T_s_short_rig": 73.02,
     "T_s_rig": 189.82,
@@ -59,7 +59,7 @@ STORED = {
     "alpha_2000": 0.0446429,
     "alpha_2000_y0_alpha": 0.0532354,
     # |T_reduced / T_rod - 1| at (0.02, 0.04, 0.08), gamma = 0.1
-    "rod_error_0.02": 0.020746,
+    "rod_error_0.02": 0.020324,
     # Delta sigma at kappa = 0.01, release (alpha, 2 alpha), alpha = 0.01 ... 0.06
     "ds_alpha_sweep": (0.0049382, 0.0047301, 0.0044592, 0.0043149, 0.0045037, 0.0049830),
 }
@@ -1380,6 +1380,26 @@ def _ch5():
             minutes=30,
             solution=None,
             catches="the release point for (a, b); 2π/Δσ; too short a record",
+            mistakes=(
+                (
+                    {
+                        "kappa": np.array([0.01, 0.05]),
+                        "numerics": np.array([T_num, 127.5]),
+                        "paper": np.array([726.4, 4 * math.pi / (0.03**2 - 0.06**2 + 0.1)]),
+                        "slowflow": np.array([703.8, 127.4]),
+                    },
+                    "line amplitudes",
+                ),
+                (
+                    {
+                        "kappa": np.array([0.01, 0.05]),
+                        "numerics": np.array([2 * T_num, 255.0]),
+                        "paper": np.array([709.9, 129.1]),
+                        "slowflow": np.array([703.8, 127.4]),
+                    },
+                    "twice too long",
+                ),
+            ),
         ),  # fmt: skip
         _ex(
             "5.7",
@@ -1651,10 +1671,10 @@ def _ch7():
                 return f"got a {type(rec).__name__}; expected the Modulation record of analyse."
         if rec.source != "experiment":
             return "use experiment.analyse on the track."
-        rot = rec.meta.get("rotate")
-        if rot is None or abs(rot - math.radians(3.0)) > 1e-6:
-            if rot is not None and abs(rot - 3.0) < 1e-9:
-                return "rotate is in radians: 3° is np.deg2rad(3), not 3."
+        rot = rec.meta.get("rotation", rec.meta.get("rotate"))
+        if rot is None or abs(rot - math.radians(2.0)) > 0.01:
+            if rot is not None and abs(rot - 2.0) < 1e-9:
+                return "rotate is in radians: 2° is np.deg2rad(2), not 2."
             return "pass the camera tilt as rotate (in radians)."
         if rec.meta.get("t_release") is None:
             return "pass t_release, so that the signs of ζ refer to the release."
@@ -1666,7 +1686,7 @@ def _ch7():
         from .kinds import as_numbers
 
         vals = [float(as_numbers(th[k], (), "a period in seconds")) for k in ("paper", "slowflow")]
-        if all(v > 150 for v in vals):
+        if all(v > 90 for v in vals):
             return ("these look dimensionless (units of 1/ω_y): convert with "
                     "params.seconds.")  # fmt: skip
         if not all(30 < v < 60 for v in vals):
@@ -1800,6 +1820,26 @@ def _ch7():
             minutes=15,
             solution=None,
             catches="degrees for radians; a missing t_release",
+            mistakes=(
+                (
+                    SimpleNamespace(
+                        source="experiment",
+                        sigma_y=1.0,
+                        zeta_x=-0.03,
+                        meta={"rotation": 2.0, "t_release": -1.5},
+                    ),
+                    "radians",
+                ),
+                (
+                    SimpleNamespace(
+                        source="experiment",
+                        sigma_y=1.0,
+                        zeta_x=0.03,
+                        meta={"rotation": math.radians(2.0), "t_release": None},
+                    ),
+                    "t_release",
+                ),
+            ),  # fmt: skip
         ),  # fmt: skip
         _ex(
             "7.6",
@@ -1813,9 +1853,10 @@ def _ch7():
             minutes=15,
             solution=None,
             catches="dimensionless periods; metres for units of l",
+            mistakes=(({"paper": 135.1, "slowflow": 133.2}, "dimensionless"),),
         ),  # fmt: skip
         _ex(
-            "7.7",
+            "7.8",
             7,
             AU,
             CODE,
@@ -1844,11 +1885,11 @@ def _ch7():
             mistakes=((lambda mod, a, b: 4 * mod.delta_sigma - (a**2 - b**2), "2κ"),),
         ),  # fmt: skip
         _ex(
-            "7.8",
+            "7.7",
             7,
             HS,
             MC,
-            "What a 1 % error in l does",
+            "Your uncertainty budget",
             "section 3 of this notebook and chapter 7, 'For IYPT students'",
             Choice(
                 {

@@ -1,0 +1,347 @@
+"""pendulum.exercises: every solution passes its check, every likely mistake is caught.
+
+Reference values that need a simulation are stored in the registry; here each is
+recomputed by a second route (a fresh simulation, a root search, a closed form).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import subprocess
+import sys
+from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+import pendulum
+from pendulum import exercises
+from pendulum.exercises import LEVELS, kinds, registry
+
+ROOT = Path(__file__).resolve().parents[1]
+CATALOG = exercises.catalog()
+IDS = [row["id"] for row in CATALOG]
+
+
+def _solution(ex):
+    sol = ex.solution
+    if callable(sol) and getattr(sol, "__name__", "") == "<lambda>":
+        return sol()
+    return sol
+
+
+def _answer(value):
+    return value() if callable(value) and getattr(value, "__name__", "") == "<lambda>" and (
+        value.__code__.co_argcount == 0
+    ) else value  # fmt: skip
+
+
+# ------------------------------------------------------------------ the catalog
+def test_catalog_covers_the_course():
+    assert len(CATALOG) >= 36
+    assert len(set(IDS)) == len(IDS)
+    for row in CATALOG:
+        assert set(row) >= {"id", "chapter", "level", "kind", "title"}
+        assert row["level"] in LEVELS and row["kind"] in exercises.KINDS
+        assert "(" not in row["title"], "titles without parentheses (they nest in the book)"
+    for chapter in range(1, 8):
+        levels = {r["level"] for r in CATALOG if r["chapter"] == chapter}
+        assert levels == set(LEVELS), (chapter, levels)
+        numbers = [int(r["id"].split(".")[1]) for r in CATALOG if r["chapter"] == chapter]
+        assert numbers == list(range(1, len(numbers) + 1)), (chapter, numbers)
+    assert sum(r["kind"] == "code" for r in CATALOG) >= 5
+
+
+def test_every_exercise_sits_on_its_page_with_a_check():
+    """Each id is checked on the page the registry names; no page checks an unknown id."""
+    pages = {}
+    for row in CATALOG:
+        where = ROOT / row["where"]
+        path = where.with_suffix(".md") if where.with_suffix(".md").exists() else None
+        path = path or where.with_suffix(".ipynb")
+        assert path.exists(), path
+        text = pages.setdefault(path, path.read_text())
+        assert f'exercises.check(\\"{row["id"]}\\"' in text or (
+            f'exercises.check("{row["id"]}"' in text
+        ), f"{row['id']} not checked in {path.name}"  # fmt: skip
+    for path, text in pages.items():
+        found = set(re.findall(r'exercises\.check\(\\?"(\d+\.\d+)\\?"', text))
+        assert found <= set(IDS), (path.name, found - set(IDS))
+
+
+def test_chapter_exercise_directives_are_registered():
+    """Every {exercise} in a chapter's Exercises section has a registry entry with its label."""
+    labels = {exercises.get(i).label: i for i in IDS if exercises.get(i).label}
+    for row in CATALOG:
+        ex = exercises.get(row["id"])
+        if ex.where.startswith("book/0") and not ex.where.startswith("book/exercises"):
+            assert ex.label, ex.id
+    for path in sorted((ROOT / "book").glob("0[1-7]_*.md")):
+        text = path.read_text()
+        section = text[text.index("\n## Exercises\n") :]
+        found = re.findall(r"^:label: (ex-[\w-]+)$", section, re.MULTILINE)
+        assert found, path.name
+        for label in found:
+            assert label in labels, (path.name, label)
+            assert labels[label].split(".")[0] == str(int(path.name[:2]))
+        titles = re.findall(r"^```\{exercise\} (.+)$", section, re.MULTILINE)
+        assert titles and all("(" not in t for t in titles), titles
+
+
+def test_unknown_ids_and_placeholders():
+    with pytest.raises(ValueError, match=r"exercise_id must be one of .*1\.1"):
+        exercises.check("11", 1.0)
+    with pytest.raises(NotImplementedError, match="Exercise 1.1"):
+        exercises.check("1.1", ...)
+    with pytest.raises(ValueError, match="multiple-choice"):
+        exercises.options("1.1")
+    assert (
+        "A." in repr(exercises.options("1.3")) and "<ul" in exercises.options("1.3")._repr_html_()
+    )
+
+
+def test_importing_exercises_does_not_import_sympy():
+    """The registry and catalog() need no SymPy (only a symbolic check imports it)."""
+    code = (
+        "import sys, pendulum; before = 'sympy' in sys.modules; import pendulum.exercises; "
+        "pendulum.exercises.catalog(); print(before or 'sympy' not in sys.modules)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "True"
+
+
+# ------------------------------------------------------------- right answers
+@pytest.mark.parametrize("exercise_id", IDS)
+def test_solution_passes(exercise_id, capsys, custom_answers):
+    ex = exercises.get(exercise_id)
+    answer = custom_answers.get(exercise_id, _solution(ex))
+    assert answer is not None, f"{exercise_id}: no solution to test"
+    exercises.check(exercise_id, answer)
+    assert capsys.readouterr().out == f"✓ Exercise {exercise_id}: correct\n"
+
+
+@pytest.fixture(scope="module")
+def custom_answers():
+    """Right answers that need a computation (the exercises whose answer is a record)."""
+    from pendulum import experiment, multiscale, slowflow, tracker
+
+    out = {}
+    # 5.6: period_table([0.01, 0.05], 0.03, 0.06), written here independently
+    ks = np.array([0.01, 0.05])
+    num = [pendulum.modulation(pendulum.simulate(k, 0.03, 0.06, t_max=6 * 720 / (k / 0.01))).period
+           for k in ks]  # fmt: skip
+    out["5.6"] = {
+        "kappa": ks,
+        "numerics": np.array(num),
+        "paper": np.array([multiscale.predict(k, 0.03, 0.06).period for k in ks]),
+        "slowflow": np.array([slowflow.predict(k, 0.03, 0.06).period for k in ks]),
+    }
+    track = tracker.load_csv(ROOT / "book" / "data" / "synthetic_tracker.txt")
+    out["7.5"] = experiment.analyse(
+        track.t, track.x, track.y, length=1.0, g=9.81, rotate=math.radians(2.0), t_release=-1.5
+    )
+    rig = pendulum.Params(l=1.0, m=0.25, k=0.1 * 9.81 / 0.02, M_star=0.025)
+    out["7.6"] = {
+        "paper": rig.seconds(multiscale.predict(rig.kappa, 0.05, 0.10).period),
+        "slowflow": rig.seconds(slowflow.predict(rig.kappa, 0.05, 0.10).period),
+    }
+    return out
+
+
+# ------------------------------------------------------------- wrong answers
+def _expected_strings(ex) -> list[str]:
+    """How the expected value could show up in a message."""
+    chk = ex.checker
+    out = []
+    if isinstance(chk, kinds.Numeric):
+        for v in np.ravel(chk.value):
+            if v == 0 or (abs(v) < 10 and float(v).is_integer()):
+                continue
+            out += [f"{v:.3g}", f"{v:.4g}", f"{abs(v):.3g}"]
+            if abs(v) >= 10:
+                out.append(f"{v:.0f}")
+    elif isinstance(chk, kinds.Symbolic):
+        import sympy as sp
+
+        ref = chk._sym(chk.reference)
+        out += [chk.reference.replace(" ", ""), str(ref), sp.pretty(ref, use_unicode=True)]
+    elif isinstance(chk, kinds.Choice):
+        out += [f"option {chk.correct}", chk.options[chk.correct][:40]]
+    return [s for s in out if len(s.replace(".", "").replace("-", "")) >= 2]
+
+
+def _rejected(ex, answer) -> str:
+    with pytest.raises(AssertionError) as info:
+        exercises.check(ex.id, answer)
+    message = str(info.value)
+    assert message.startswith(f"Exercise {ex.id}, not yet: ") and "Reread " in message
+    for s in _expected_strings(ex):
+        assert s not in message, f"{ex.id}: the message gives the expected value away ({s})"
+    return message
+
+
+@pytest.mark.parametrize("exercise_id", IDS)
+def test_none_nan_and_wrong_types_are_rejected(exercise_id):
+    ex = exercises.get(exercise_id)
+    for answer in (None, float("nan"), np.array([np.nan, np.nan]), "42", {"a": 1}, True):
+        if ex.kind == "multiple choice" and isinstance(answer, str):
+            continue  # a string: checked below as an unknown letter
+        _rejected(ex, answer)
+    if ex.kind == "multiple choice":
+        assert "one letter" in _rejected(ex, "Z")
+        assert "one letter" in _rejected(ex, 1)
+    if isinstance(ex.checker, kinds.Numeric):
+        shape = ex.checker.shape
+        msg = _rejected(ex, np.zeros(shape + (2,)))
+        assert "shape" in msg
+        assert "NaN" in _rejected(ex, np.full(shape, np.inf))
+    if isinstance(ex.checker, kinds.Function):
+        assert "function" in _rejected(ex, 1.0)
+        nan_fn = _rejected(ex, lambda *a, **k: float("nan"))
+        assert "NaN" in nan_fn or "wrong result" in nan_fn or "shape" in nan_fn
+
+        def broken(*a, **k):
+            raise ZeroDivisionError("division by zero")
+
+        assert "ZeroDivisionError" in _rejected(ex, broken)
+
+
+@pytest.mark.parametrize("exercise_id", IDS)
+def test_likely_mistakes_are_named(exercise_id):
+    ex = exercises.get(exercise_id)
+    assert ex.mistakes, f"{exercise_id}: no likely mistake to test"
+    for answer, words in ex.mistakes:
+        msg = _rejected(ex, _answer(answer))
+        assert words in msg, f"{exercise_id}: expected the note {words!r} in {msg!r}"
+
+
+def test_a_stub_is_not_a_wrong_answer():
+    def stub(*args, **kwargs):
+        raise NotImplementedError("Exercise 1.4: return x0 cos(omega_x t) ...")
+
+    with pytest.raises(NotImplementedError, match="Exercise 1.4"):
+        exercises.check("1.4", stub)
+
+
+def test_symbolic_answers_in_any_form():
+    import sympy as sp
+
+    r = sp.Symbol("r", positive=True)
+    exercises.check("2.3", sp.Rational(1, 8) * r**4)
+    exercises.check("2.3", (r**2) ** 2 / 8)
+    b = sp.Symbol("b", real=True)
+    exercises.check("7.3", sp.sqrt(1 - b**2 / 8).series(b, 0, 3).removeO())
+    t, m, g, l = sp.symbols("t m g l")
+    th = sp.Function("theta")(t)
+    eq = sp.Eq(sp.diff(th, t, 2), -g / l * sp.sin(th))  # divided by m l^2, rearranged
+    exercises.check("2.2", eq)
+    exercises.check("5.2", t * sp.sin(t) / 2 + 3 * sp.cos(t))  # plus a homogeneous solution
+    with pytest.raises(AssertionError, match="uses x"):
+        exercises.check("2.3", sp.Symbol("x") ** 4 / 8)
+
+
+# ------------------------------------------- stored references, recomputed here
+S = registry.STORED
+
+
+def _T(kappa, x0, y0, t_max, **kw):
+    return pendulum.modulation(pendulum.simulate(kappa, x0, y0, t_max=t_max, **kw))
+
+
+def test_stored_periods_by_fresh_simulations():
+    assert math.isclose(_T(0.02, 0.05, 0.1, 6000).period, S["T_0.02_0.05_0.1"], rel_tol=1e-4)
+    assert math.isclose(_T(0.01, 0.03, 0.06, 6000).period, S["T_0.01_0.03_0.06"], rel_tol=1e-4)
+    ds = _T(0.05125, 0.03, 0.06, 3000).delta_sigma
+    assert math.isclose(ds, S["ds_0.05125_0.03_0.06"], rel_tol=1e-4)
+    sweep = [_T(0.01, a, 2 * a, 8000).delta_sigma for a in np.linspace(0.01, 0.06, 6)]
+    assert np.allclose(sweep, S["ds_alpha_sweep"], rtol=1e-4)
+
+
+def test_stored_rod_error_by_two_models():
+    red = _T(0.02, 0.04, 0.08, 4000).period
+    rod = _T(0.02, 0.04, 0.08, 4000, model="rod", gamma=0.1).period
+    assert math.isclose(abs(red / rod - 1), S["rod_error_0.02"], rel_tol=1e-3)
+    assert 0.7 < S["rod_error_0.02"] / (0.9 * 0.02) < 1.3  # the estimate (1 - gamma) kappa
+
+
+def test_stored_rig_periods_by_the_exact_model():
+    rig = pendulum.Params(l=0.80, m=0.25, k=300.0, M_star=0.015)
+    short = pendulum.Params(l=0.40, m=0.25, k=300.0, M_star=0.015)
+    x0, y0 = 0.05 / 0.80, 0.10 / 0.80
+    T_rig = _T(rig.kappa, x0, y0, 8000, model="exact", gamma=rig.gamma).period
+    T_short = _T(short.kappa, x0, y0, 8000, model="exact", gamma=short.gamma).period
+    assert math.isclose(rig.seconds(T_rig), S["T_s_rig"], rel_tol=1e-3)
+    assert math.isclose(short.seconds(T_short), S["T_s_short_rig"], rel_tol=1e-3)
+    assert math.isclose(T_short, S["T_short_rig"], rel_tol=1e-3)
+    # independent of Params: T in seconds is T / sqrt(g / l)
+    assert math.isclose(S["T_s_short_rig"], S["T_short_rig"] / math.sqrt(9.81 / 0.40), rel_tol=2e-3)
+
+
+def test_stored_alpha_by_root_search_and_simulation():
+    from scipy.optimize import brentq
+
+    from pendulum import slowflow
+
+    alpha = brentq(lambda a: slowflow.predict(0.002, a, 2 * a).period - 2000, 0.01, 0.2)
+    assert math.isclose(alpha, S["alpha_2000"], rel_tol=1e-5)
+    alpha1 = brentq(lambda a: slowflow.predict(0.002, a, a).period - 2000, 0.01, 0.3)
+    assert math.isclose(alpha1, S["alpha_2000_y0_alpha"], rel_tol=1e-5)
+    assert abs(_T(0.002, alpha, 2 * alpha, 20_000).period / 2000 - 1) < 0.02
+
+
+def test_stored_roots_and_the_papers_period():
+    from pendulum import multiscale
+
+    roots = multiscale.amplitude_roots(0.01, 0.04, 0.08)
+    for stored in (S["root_0.01_0.04_0.08"], *S["other_roots_0.01_0.04_0.08"]):
+        assert any(np.allclose(stored, r, rtol=1e-5) for r in roots), stored
+    a, b = S["root_0.01_0.04_0.08"]
+    assert np.allclose((a, b), multiscale.amplitudes(0.01, 0.04, 0.08), rtol=1e-5)
+    closed = 4 * math.pi / (a * a - b * b + 2 * 0.01)  # the paper's Eq. (40) by hand
+    assert math.isclose(closed, S["T_paper_0.01_0.04_0.08"], rel_tol=1e-5)
+    # the physical root is the one whose T is nearest the numerics
+    T_num = _T(0.01, 0.04, 0.08, 8000).period
+    periods = [4 * math.pi / abs(x * x - y * y + 0.02) for x, y in roots]
+    assert np.allclose(roots[int(np.argmin(np.abs(np.array(periods) - T_num)))], (a, b))
+
+
+def test_closed_form_references():
+    """A few reference values against their textbook form, computed another way."""
+    e = {ex.id: ex for ex in map(exercises.get, IDS)}
+    assert math.isclose(float(e["1.1"].checker.value), 200 * math.pi, rel_tol=1e-9)
+    w = np.sort(np.sqrt(-np.roots([0.1, 1 / 0.01 + 1 + 0.1, 1 / 0.01])))
+    assert np.allclose(e["3.2"].checker.value, w, rtol=1e-10)
+    # RK4 on x'' = -x: the drift from a direct RK4 loop
+    s, h = np.array([1.0, 0.0]), 0.1
+    for _ in range(1000):
+        k1 = np.array([s[1], -s[0]])
+        k2 = np.array([s[1] + h / 2 * k1[1], -(s[0] + h / 2 * k1[0])])
+        k3 = np.array([s[1] + h / 2 * k2[1], -(s[0] + h / 2 * k2[0])])
+        k4 = np.array([s[1] + h * k3[1], -(s[0] + h * k3[0])])
+        s = s + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    assert math.isclose(s @ s - 1, float(e["4.5"].checker.value), rel_tol=1e-6)
+    from scipy.optimize import brentq
+
+    k5 = brentq(lambda k: (1 - k / 2 - math.sqrt(1 - k)) / (k / 2) - 0.05, 0.01, 0.9)
+    assert math.isclose(k5, float(e["6.5"].checker.value), rel_tol=1e-9)
+    assert math.isclose(float(e["2.4"].checker.value), 0.25 * 9.81 / 240, rel_tol=1e-12)
+
+
+def test_energy_references_are_conserved_by_the_models():
+    """The closed-form energies of 1.5 and 2.7 stay constant along the package's own runs."""
+    for eid, model in (("1.5", "reduced"), ("2.7", "sphere")):
+        ref = exercises.get(eid).checker.reference
+        run = pendulum.simulate(0.02, 0.1, 0.2, t_max=500, model=model)
+        E = ref(run.x, run.y, run.vx, run.vy, 0.02)
+        assert np.max(np.abs(E - E[0])) / E[0] < 1e-9, eid
+
+
+def test_departure_reference_on_a_real_run():
+    """1.6's synthetic cases aside, its definition matches the notebook's reading."""
+    ref = exercises.get("1.6").checker.reference
+    run = SimpleNamespace(
+        t=np.linspace(0, 100, 1001), kappa=0.05, x0=0.05, y0=0.1, rate=2e-3, dt=0.1
+    )
+    assert math.isclose(ref(run, 0.1), 50.0)
