@@ -1462,4 +1462,12 @@ def animation_html(
             f"Animation in {kwargs.get('n_frames', 64)} frames of the bob in the horizontal "
             "plane: the bob, its last oscillation and the pattern it has drawn so far"
         )
+    # matplotlib's controls are 11 buttons of 36 px and a 374 px slider: on a phone they
+    # overflow the page. Let them shrink with the screen, and the frame too.
+    narrow = (
+        "<style>.animation{max-width:100%}.animation img{max-width:100%;height:auto}"
+        "input[type=range].anim-slider{width:min(374px,100%)}"
+        ".anim-buttons button{width:min(36px,8vw)}</style>"
+    )
+    text = text.replace('<div class="animation">', narrow + '\n<div class="animation">', 1)
     return text.replace("<img id=", f'<img alt="{html.escape(alt)}" id=', 1)
