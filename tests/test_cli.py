@@ -44,7 +44,6 @@ def test_simulate_prints_numerics_beside_predictions(capsys):
     assert float(m.group(2)) == pytest.approx(expected * math.sqrt(1.0 / 9.81), rel=1e-3)
 
 
-@pytest.mark.simulates
 def test_simulate_writes_csv_and_plot(tmp_path, capsys):
     csv, png = tmp_path / "t.csv", tmp_path / "t.png"
     code = main(["simulate", "--kappa", "0.02", "--x0", "0.05", "--y0", "0.1", "--t-max",

@@ -274,7 +274,6 @@ def test_compare_models_rod_against_reduced():
     assert cmp.relative_deviation < 0.05
 
 
-@simulates
 def test_planar_frequencies_against_single_runs_and_small_amplitude_limits():
     amps = np.array([0.05, 0.1])
     w = studies.planar_frequencies(amps, model="reduced", t_max=1000.0)
