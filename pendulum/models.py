@@ -43,7 +43,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Model", "MODELS", "get_model", "model_names"]
+__all__ = ["Model", "MODELS", "get_model", "model_names", "dissipation_rate", "damped_rhs"]
 
 
 @dataclass(frozen=True)
@@ -67,6 +67,10 @@ class Model:
     energy : callable
         ``energy(state, kappa, gamma)`` returns the conserved energy
         (NumPy, vectorised over samples).
+    kinetic : callable
+        ``kinetic(state, kappa, gamma)``, the kinetic part of ``energy``
+        (quadratic in the velocities), written with arithmetic only like
+        ``rhs`` so that it also builds heyoka expressions.
     description : str
         One line for humans.
     """
@@ -76,6 +80,7 @@ class Model:
     parameters: tuple[str, ...]
     rhs: Callable
     energy: Callable
+    kinetic: Callable
     description: str
 
     @property
@@ -95,6 +100,11 @@ def _linear_rhs(s, kappa, gamma, sqrt):
     return [vx, vy, -(1 - kappa) * x, -y]
 
 
+def _linear_kinetic(s, kappa, gamma):
+    x, y, vx, vy = s
+    return 0.5 * vx * vx / (1 - kappa) + 0.5 * vy * vy
+
+
 def _linear_energy(s, kappa, gamma):
     x, y, vx, vy = s
     return 0.5 * vx**2 / (1 - kappa) + 0.5 * vy**2 + 0.5 * (x**2 + y**2)
@@ -109,6 +119,12 @@ def _reduced_rhs(s, kappa, gamma, sqrt):
     f = 1 + vx * vx + vy * vy
     det = c * (1 + y * y) + x * x
     return [vx, vy, -f * x / det, -f * c * y / det]
+
+
+def _reduced_kinetic(s, kappa, gamma):
+    x, y, vx, vy = s
+    u = x * vx + y * vy
+    return 0.5 * vx * vx / (1 - kappa) + 0.5 * vy * vy + 0.5 * u * u
 
 
 def _reduced_energy(s, kappa, gamma):
@@ -142,6 +158,12 @@ def _sphere_rhs(s, kappa, gamma, sqrt):
     w, h = _exact_terms(x, y, vx, vy, sqrt)
     hw = h * w / (c * (w + y * y) + x * x)
     return [vx, vy, -hw * x, -hw * c * y]
+
+
+def _sphere_kinetic(s, kappa, gamma):
+    x, y, vx, vy = s
+    u = x * vx + y * vy
+    return 0.5 * vx * vx / (1 - kappa) + 0.5 * vy * vy + 0.5 * u * u / (1 - x * x - y * y)
 
 
 def _sphere_energy(s, kappa, gamma):
@@ -180,6 +202,12 @@ def _rod_rhs(s, kappa, gamma, sqrt):
     return [vx, vy, vX, xdd, ydd, Xdd]
 
 
+def _rod_kinetic(s, kappa, gamma):
+    x, y, X, vx, vy, vX = s
+    u = x * vx + y * vy
+    return 0.5 * (vx + vX) * (vx + vX) + 0.5 * vy * vy + 0.5 * u * u + 0.5 * gamma * vX * vX
+
+
 def _rod_energy(s, kappa, gamma):
     x, y, X, vx, vy, vX = s
     kinetic = (
@@ -205,6 +233,13 @@ def _exact_rhs(s, kappa, gamma, sqrt):
     return [vx, vy, vX, xdd, ydd, Xdd]
 
 
+def _exact_kinetic(s, kappa, gamma):
+    x, y, X, vx, vy, vX = s
+    u = x * vx + y * vy
+    w = 1 - x * x - y * y
+    return 0.5 * (vx + vX) * (vx + vX) + 0.5 * vy * vy + 0.5 * u * u / w + 0.5 * gamma * vX * vX
+
+
 def _exact_energy(s, kappa, gamma):
     x, y, X, vx, vy, vX = s
     w = 1 - x**2 - y**2
@@ -222,6 +257,12 @@ def _spherical_rhs(s, kappa, gamma, sqrt):
     return [vx, vy, -h * w * x, -h * w * y]
 
 
+def _spherical_kinetic(s, kappa, gamma):
+    x, y, vx, vy = s
+    u = x * vx + y * vy
+    return 0.5 * (vx * vx + vy * vy) + 0.5 * u * u / (1 - x * x - y * y)
+
+
 def _spherical_energy(s, kappa, gamma):
     x, y, vx, vy = s
     w = 1 - x**2 - y**2
@@ -234,7 +275,13 @@ _XYX = ("x", "y", "X", "vx", "vy", "vX")
 
 MODELS: dict[str, Model] = {
     "linear": Model(
-        "linear", _XY, _P, _linear_rhs, _linear_energy, "Lissajous limit (no coupling)"
+        "linear",
+        _XY,
+        _P,
+        _linear_rhs,
+        _linear_energy,
+        _linear_kinetic,
+        "Lissajous limit (no coupling)",
     ),
     "reduced": Model(
         "reduced",
@@ -242,6 +289,7 @@ MODELS: dict[str, Model] = {
         _P,
         _reduced_rhs,
         _reduced_energy,
+        _reduced_kinetic,
         "paper's 2-D equations, Eq. (18) (eq:simplified equations)",
     ),
     "sphere": Model(
@@ -250,6 +298,7 @@ MODELS: dict[str, Model] = {
         _P,
         _sphere_rhs,
         _sphere_energy,
+        _sphere_kinetic,
         "2-D reduced model with the exact spherical height, Eq. (3) (eq:coordinate_zc)",
     ),
     "rod": Model(
@@ -258,6 +307,7 @@ MODELS: dict[str, Model] = {
         _P,
         _rod_rhs,
         _rod_energy,
+        _rod_kinetic,
         "3-DOF equations with rod, Eq. (7) (eq:3D equations)",
     ),
     "exact": Model(
@@ -266,6 +316,7 @@ MODELS: dict[str, Model] = {
         _P,
         _exact_rhs,
         _exact_energy,
+        _exact_kinetic,
         "3-DOF with exact string geometry (no truncation)",
     ),
 }
@@ -279,6 +330,7 @@ RIGID: dict[str, Model] = {
         _P,
         _spherical_rhs,
         _spherical_energy,
+        _spherical_kinetic,
         "spherical pendulum (rigid support, kappa = 0)",
     ),
 }
@@ -325,8 +377,45 @@ def with_damping(model: Model, derivs: list, state: list, damping) -> list:
     return out
 
 
+def dissipation_rate(model: Model, state: list, kappa, gamma, damping):
+    """Power that the damping of :func:`with_damping` takes out of the energy.
+
+    With accelerations ``a = M^-1 f + delta``, ``delta = -2 damping v_bob``,
+    the energy changes at ``dE/dt = v^T M delta``. For the quadratic kinetic
+    energy ``K = v^T M v / 2`` the polarisation identity gives
+    ``v^T M w = (K(v + w) - K(v - w)) / 2``, so the rate needs only the
+    model's ``kinetic``, and works on floats, arrays and heyoka expressions.
+    Returns ``-dE/dt >= 0``; for a unit mass matrix it is
+    ``2 damping (vx**2 + vy**2)``.
+    """
+    half = model.dim // 2
+    pos, vel = list(state[:half]), list(state[half : model.dim])
+    plus, minus = list(vel), list(vel)  # v - w and v + w with w = -2 v_bob
+    for i in (0, 1):
+        plus[i] = 3 * vel[i]
+        minus[i] = -1 * vel[i]
+    k_plus = model.kinetic(pos + plus, kappa, gamma)
+    k_minus = model.kinetic(pos + minus, kappa, gamma)
+    return damping * (k_plus - k_minus) / 2
+
+
+def damped_rhs(model: Model, state: list, kappa, gamma, damping, sqrt) -> list:
+    """Right-hand side of the damped model with the dissipated work appended.
+
+    ``state`` holds the model's variables followed by ``W``, the energy
+    dissipated since the start; ``E + W`` is conserved.
+    """
+    s = list(state[: model.dim])
+    derivs = with_damping(model, model.rhs(s, kappa, gamma, sqrt), s, damping)
+    return derivs + [dissipation_rate(model, s, kappa, gamma, damping)]
+
+
 def float_rhs(model: Model, kappa: float, gamma: float, damping: float = 0.0) -> Callable:
-    """A fast ``f(t, state) -> list`` on Python floats, for scipy."""
+    """A fast ``f(t, state) -> list`` on Python floats, for scipy.
+
+    With ``damping`` the state carries the dissipated work last (see
+    :func:`damped_rhs`).
+    """
     rhs = model.rhs
     if damping == 0:
 
@@ -336,7 +425,6 @@ def float_rhs(model: Model, kappa: float, gamma: float, damping: float = 0.0) ->
     else:
 
         def f(t, s):
-            st = s.tolist()
-            return with_damping(model, rhs(st, kappa, gamma, math.sqrt), st, damping)
+            return damped_rhs(model, s.tolist(), kappa, gamma, damping, math.sqrt)
 
     return f

@@ -10,26 +10,47 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 __all__ = [
     "Params",
+    "plain",
     "check_finite",
+    "check_int",
     "check_positive",
     "check_kappa",
     "check_gamma",
 ]
 
 
+def plain(value) -> str:
+    """``value`` as it should read in a message: ``3.3``, not ``np.float64(3.3)``."""
+    if isinstance(value, np.generic) or (isinstance(value, np.ndarray) and value.ndim == 0):
+        value = value.item()
+    if isinstance(value, float):
+        return f"{value:.10g}" if math.isfinite(value) else repr(value)
+    if isinstance(value, np.ndarray):
+        return f"an array of shape {value.shape}"
+    return repr(value)
+
+
 def check_finite(name: str, value) -> float:
-    """Return ``value`` as a float, or raise ``ValueError`` if not finite."""
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
+    """Return ``value`` as a float, or raise ``ValueError`` if not a finite real number.
+
+    Python and NumPy scalars (and 0-d arrays) are accepted; booleans, strings,
+    complex numbers and arrays of more than one element are refused.
+    """
+    bad = isinstance(value, (bool, np.bool_, str, bytes, complex, np.complexfloating))
+    if not bad and np.ndim(value) != 0:
+        bad = True
+    if not bad:
+        try:
+            v = float(value)
+        except (TypeError, ValueError):
+            bad = True
+    if bad or not math.isfinite(v):
         raise ValueError(
-            f"{name} must be a finite real number (-inf < {name} < inf); got {value!r}"
-        ) from None
-    if not math.isfinite(v):
-        raise ValueError(
-            f"{name} must be a finite real number (-inf < {name} < inf); got {value!r}"
+            f"{name} must be a finite real number (-inf < {name} < inf); got {plain(value)}"
         )
     return v
 
@@ -38,8 +59,19 @@ def check_positive(name: str, value) -> float:
     """Return ``value`` as a float, or raise unless it is finite and > 0."""
     v = check_finite(name, value)
     if v <= 0:
-        raise ValueError(f"{name} must be positive and finite (0 < {name} < inf); got {value!r}")
+        raise ValueError(
+            f"{name} must be positive and finite (0 < {name} < inf); got {plain(value)}"
+        )
     return v
+
+
+def check_int(name: str, value, *, minimum: int, meaning: str = "") -> int:
+    """Return ``value`` as an int ``>= minimum`` (Python or NumPy integer)."""
+    what = f" ({meaning})" if meaning else ""
+    ok = isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_))
+    if not ok or value < minimum:
+        raise ValueError(f"{name}{what} must be an integer {name} >= {minimum}; got {plain(value)}")
+    return int(value)
 
 
 def check_kappa(kappa, *, allow_zero: bool = True) -> float:
@@ -51,7 +83,7 @@ def check_kappa(kappa, *, allow_zero: bool = True) -> float:
     lo_ok = v >= 0 if allow_zero else v > 0
     if not (lo_ok and v < 1):
         rng = "0 <= kappa < 1" if allow_zero else "0 < kappa < 1"
-        raise ValueError(f"kappa must satisfy {rng}; got {kappa!r}")
+        raise ValueError(f"kappa must satisfy {rng}; got {plain(kappa)}")
     return v
 
 
@@ -59,7 +91,9 @@ def check_gamma(gamma) -> float:
     """Validate the mass ratio ``gamma = M* / m`` (``gamma > 0``)."""
     v = check_finite("gamma", gamma)
     if v <= 0:
-        raise ValueError(f"gamma must satisfy gamma > 0 (rod-to-bob mass ratio); got {gamma!r}")
+        raise ValueError(
+            f"gamma must satisfy gamma > 0 (rod-to-bob mass ratio); got {plain(gamma)}"
+        )
     return v
 
 
@@ -161,10 +195,6 @@ class Params:
     def hertz(self, sigma):
         """Convert a dimensionless angular frequency to Hz."""
         return sigma * self.omega_y / (2 * math.pi)
-
-    def rad_per_second(self, sigma):
-        """Convert a dimensionless angular frequency to rad/s."""
-        return sigma * self.omega_y
 
     def metres(self, length):
         """Convert a dimensionless length (units of ``l``) to metres."""

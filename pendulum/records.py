@@ -18,7 +18,36 @@ import numpy as np
 
 from .labels import FIELD_SYMBOLS
 
-__all__ = ["Trajectory", "Modulation", "MODULATION_FIELDS"]
+__all__ = ["Trajectory", "Modulation", "MODULATION_FIELDS", "check_finite_array"]
+
+#: The sampled arrays of a :class:`Trajectory`.
+_ARRAYS = ("t", "x", "y", "vx", "vy", "X", "vX", "dissipated")
+
+
+def check_finite_array(name: str, values) -> np.ndarray:
+    """Return ``values`` as a float array, or raise naming the first non-finite sample.
+
+    Raises
+    ------
+    ValueError
+        ``"<name> holds a non-finite value (nan) at index 17; ..."``.
+    """
+    a = np.asarray(values)
+    if np.iscomplexobj(a):
+        raise ValueError(f"{name} must be real; got a complex array")
+    try:
+        a = a.astype(float, copy=False)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must hold real numbers; got dtype {a.dtype}") from None
+    bad = ~np.isfinite(a)
+    if bad.any():
+        k = int(np.flatnonzero(bad.ravel())[0])
+        raise ValueError(
+            f"{name} holds a non-finite value ({a.ravel()[k]}) at index {k} "
+            f"(of {a.size}); every sample must be finite"
+        )
+    return a
+
 
 #: Field names of :class:`Modulation` that hold the paper's quantities.
 MODULATION_FIELDS = (
@@ -35,9 +64,12 @@ MODULATION_FIELDS = (
 _SYMBOLS = FIELD_SYMBOLS  # the one table: pendulum.labels
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Modulation:
     """Spectral description of the amplitude-modulated motion.
+
+    Built by keyword only: ``Modulation(sigma_x=..., sigma_y=..., ...,
+    source="numerics")``.
 
     All frequencies are angular and dimensionless (units of ``omega_y``);
     the period is in units of ``1/omega_y``. Use
@@ -139,6 +171,17 @@ class Trajectory:
         Integrator tolerance used.
     damping : float
         Viscous damping rate it ran with (0: conservative).
+    dissipated : ndarray or None
+        Energy the damping has taken out since ``t[0]`` (damped runs of
+        :func:`pendulum.simulate`), so that ``energy() + dissipated`` is
+        conserved; ``None`` otherwise.
+
+    Raises
+    ------
+    ValueError
+        On construction, if the arrays are not one-dimensional, of one
+        length of at least two samples, finite (the message names the array
+        and the first bad index), or if ``t`` is not increasing.
     """
 
     t: np.ndarray
@@ -158,6 +201,37 @@ class Trajectory:
     backend: str
     tol: float
     damping: float = 0.0
+    dissipated: np.ndarray | None = None
+
+    def __post_init__(self):
+        n = None
+        for name in _ARRAYS:
+            a = getattr(self, name)
+            if a is None:
+                if name in ("X", "vX", "dissipated"):
+                    continue
+                raise ValueError(f"Trajectory.{name} must be an array; got None")
+            a = np.asarray(a)
+            if a.ndim != 1:
+                raise ValueError(f"Trajectory.{name} must be one-dimensional; got shape {a.shape}")
+            if n is None:
+                n = len(a)
+                if n < 2:
+                    raise ValueError(
+                        f"a Trajectory needs at least 2 samples; got {n} (t has {n} entries)"
+                    )
+            elif len(a) != n:
+                raise ValueError(
+                    f"Trajectory.{name} has {len(a)} samples but t has {n}: all arrays "
+                    "must have the same length"
+                )
+            check_finite_array(f"Trajectory.{name}", a)
+        if not np.all(np.diff(self.t) > 0):
+            k = int(np.flatnonzero(np.diff(self.t) <= 0)[0]) + 1
+            raise ValueError(
+                f"Trajectory.t must be strictly increasing; t[{k}] = {float(self.t[k]):g} "
+                f"follows t[{k - 1}] = {float(self.t[k - 1]):g}"
+            )
 
     @property
     def dt(self) -> float:
@@ -206,8 +280,14 @@ class Trajectory:
         return get_model(self.model, self.kappa).energy(self.state(), self.kappa, self.gamma)
 
     def energy_drift(self) -> float:
-        """Maximum relative deviation of the energy from its initial value."""
+        """Maximum relative deviation of the energy from its initial value.
+
+        For a damped run the energy plus the :attr:`dissipated` work is the
+        conserved quantity; its deviation is what is returned.
+        """
         e = self.energy()
+        if self.dissipated is not None:
+            e = e + self.dissipated
         change = float(np.max(np.abs(e - e[0])))
         return change / abs(e[0]) if e[0] != 0 else change
 
@@ -216,10 +296,26 @@ class Trajectory:
         return self.x * self.vy - self.y * self.vx
 
     def window(self, t_start: float, t_stop: float) -> Trajectory:
-        """The part of the record with ``t_start <= t <= t_stop``."""
+        """The part of the record with ``t_start <= t <= t_stop``.
+
+        Raises
+        ------
+        ValueError
+            If the window holds fewer than two samples of the record.
+        """
+        from .params import check_finite
+
+        t_start, t_stop = check_finite("t_start", t_start), check_finite("t_stop", t_stop)
         m = (self.t >= t_start) & (self.t <= t_stop)
+        count = int(np.count_nonzero(m))
+        if count < 2:
+            raise ValueError(
+                f"the window [{t_start:g}, {t_stop:g}] holds {count} sample(s) of the record "
+                f"[{float(self.t[0]):g}, {self.t_max:g}] (dt = {self.dt:g}); a Trajectory "
+                "needs at least 2: choose t_start < t_stop inside the record"
+            )
         kw = {f.name: getattr(self, f.name) for f in fields(self)}
-        for k in ("t", "x", "y", "vx", "vy", "X", "vX"):
+        for k in _ARRAYS:
             if kw[k] is not None:
                 kw[k] = kw[k][m]
         return Trajectory(**kw)

@@ -16,20 +16,35 @@ Backends
 
 The two agree to about ``1e-8`` in ``x`` and ``y`` over ``t = 2000``
 (``tests/test_core_simulate.py`` shows it).
+
+Limits
+------
+Every run is checked before any work starts: its record must fit in
+:data:`MAX_RECORD_BYTES`, a 3-DOF run may span at most
+:data:`MAX_ROD_PERIODS` periods of the fast rod mode (whose frequency grows
+like ``kappa**-0.5``), and no run may be estimated to take longer than
+:data:`MAX_ESTIMATED_SECONDS`. Every run is checked after it ends: the energy
+balance, including the work done by damping, must hold to
+:data:`MAX_ENERGY_DRIFT`. Ctrl-C stops :func:`simulate` and
+:func:`simulate_many` on both backends within a fraction of a second.
 """
 
 from __future__ import annotations
 
 import copy
 import math
+import multiprocessing
 import os
+import signal
 import threading
-from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
 
 import numpy as np
 
-from .models import Model, float_rhs, get_model, model_names, with_damping
-from .params import check_finite, check_gamma, check_kappa
+from .models import Model, damped_rhs, float_rhs, get_model, model_names
+from .params import check_finite, check_gamma, check_int, check_kappa, plain
+from .progress import progress_bar
 from .records import Trajectory
 
 __all__ = [
@@ -37,9 +52,14 @@ __all__ = [
     "simulate_many",
     "available_backends",
     "default_backend",
+    "estimate_cost",
     "IntegrationError",
     "DEFAULT_GAMMA",
     "SAMPLES_PER_UNIT_TIME",
+    "MAX_RECORD_BYTES",
+    "MAX_ROD_PERIODS",
+    "MAX_ESTIMATED_SECONDS",
+    "MAX_ENERGY_DRIFT",
 ]
 
 #: Default rod-to-bob mass ratio ``gamma = M*/m`` for the ``rod``/``exact`` models.
@@ -49,8 +69,24 @@ SAMPLES_PER_UNIT_TIME = 4
 #: Default scipy tolerances.
 SCIPY_RTOL = 1e-12
 SCIPY_ATOL = 1e-14
+#: A run whose arrays would take more memory than this (bytes) is refused
+#: before anything is allocated.
+MAX_RECORD_BYTES = 2**30
+#: A 3-DOF run may span at most this many periods of the fast rod mode.
+MAX_ROD_PERIODS = 2e6
+#: A run estimated (by :func:`estimate_cost`) to take longer is refused.
+MAX_ESTIMATED_SECONDS = 600.0
+#: A run whose relative energy balance (energy plus the work dissipated by
+#: damping) is off by more than this is rejected. Healthy runs drift by
+#: ~1e-14 (heyoka) or ~1e-11 (scipy).
+MAX_ENERGY_DRIFT = 1e-6
+
 _BACKENDS = ("auto", "heyoka", "scipy")
 _ROD_STARTS = ("slow", "rest")
+#: Measured cost on an idle 2-core machine: seconds per unit of time (2-D
+#: models) and per period of the fast rod mode (3-DOF models).
+_SECONDS_PER_TIME = {"heyoka": 2e-6, "scipy": 5e-4}
+_SECONDS_PER_ROD_PERIOD = {"heyoka": 2e-6, "scipy": 2e-3}
 
 try:  # heyoka is optional: Linux wheels only.
     import heyoka as _hy
@@ -62,9 +98,9 @@ except Exception as exc:  # pragma: no cover - exercised with heyoka hidden
 
 
 class IntegrationError(RuntimeError):
-    """The integrator stopped before reaching ``t_max``.
+    """The integrator stopped before reaching ``t_max``, or lost accuracy.
 
-    Raised instead of returning truncated data.
+    Raised instead of returning truncated or inaccurate data.
     """
 
 
@@ -78,95 +114,42 @@ def default_backend() -> str:
     return available_backends()[0]
 
 
-# ------------------------------------------------------------------ heyoka
-_TA_CACHE: dict[tuple[str, str, float], object] = {}
-_TA_LOCKS: dict[tuple[str, str, float], threading.Lock] = {}
-_CACHE_LOCK = threading.Lock()
+# --------------------------------------------------------- the problem
+@dataclass(frozen=True)
+class _Run:
+    """One validated integration problem: everything a backend needs."""
 
+    name: str  # public model name
+    model: Model  # the variant integrated (rigid support at kappa = 0)
+    kappa: float
+    gamma: float
+    damping: float
+    x0: float
+    y0: float
+    vx0: float
+    vy0: float
+    grid: np.ndarray
+    state0: list
+    backend: str
+    tol: float
 
-def _ta_key(model: Model, tol: float, damped: bool) -> tuple:
-    return (model.name, model.variables[2], tol, damped)  # variables tell rigid variants
+    @property
+    def damped(self) -> bool:
+        return self.damping != 0
 
-
-def _compiled(model: Model, tol: float, damped: bool = False):
-    """The heyoka integrator for ``model``, compiled once per process.
-
-    ``kappa``, ``gamma`` (and ``damping`` for the damped variant) are runtime
-    parameters ``par[0]``, ``par[1]``, ``par[2]``.
-    """
-    key = _ta_key(model, tol, damped)
-    with _CACHE_LOCK:
-        ta = _TA_CACHE.get(key)
-        if ta is None:
-            syms = _hy.make_vars(*model.variables)
-            rhs = model.rhs(list(syms), _hy.par[0], _hy.par[1], _hy.sqrt)
-            if damped:
-                rhs = with_damping(model, rhs, list(syms), _hy.par[2])
-            ta = _hy.taylor_adaptive(list(zip(syms, rhs, strict=True)), [0.0] * model.dim, tol=tol)
-            _TA_CACHE[key] = ta
-            _TA_LOCKS[key] = threading.Lock()
-        return ta, _TA_LOCKS[key]
-
-
-def _run_heyoka(ta, state0, kappa, gamma, damping, grid):
-    ta.time = 0.0
-    ta.state[:] = state0
-    ta.pars[:] = [kappa, gamma, damping][: len(ta.pars)]
-    res = ta.propagate_grid(grid)
-    outcome, out = res[0], res[-1]
-    if outcome != _hy.taylor_outcome.time_limit:
-        raise IntegrationError(
-            f"heyoka stopped at t = {ta.time:.6g} of {grid[-1]:.6g} with outcome {outcome}; "
-            "the initial condition may leave the model's domain"
+    @property
+    def where(self) -> str:
+        """The point, for messages."""
+        return (
+            f"model={self.name!r}, kappa={plain(self.kappa)}, x0={plain(self.x0)}, "
+            f"y0={plain(self.y0)}"
         )
-    out = np.array(out, copy=True)
-    if out.shape[0] != len(grid) or not np.all(np.isfinite(out)):
-        raise IntegrationError("heyoka returned a truncated or non-finite trajectory")
-    return out
 
 
-def _heyoka(model, state0, kappa, gamma, damping, grid, tol):
-    ta, lock = _compiled(model, tol, damping != 0)
-    with lock:
-        return _run_heyoka(ta, state0, kappa, gamma, damping, grid)
-
-
-# ------------------------------------------------------------------- scipy
-def _scipy(model, state0, kappa, gamma, damping, grid, tol):
-    from scipy.integrate import solve_ivp
-
-    rtol = SCIPY_RTOL if tol is None else max(tol, 1e-13)
-    try:
-        sol = solve_ivp(
-            float_rhs(model, kappa, gamma, damping),
-            (0.0, float(grid[-1])),
-            np.asarray(state0, dtype=float),
-            method="DOP853",
-            t_eval=grid,
-            rtol=rtol,
-            atol=SCIPY_ATOL,
-        )
-    except (ZeroDivisionError, ValueError, OverflowError) as exc:  # math domain errors
-        raise IntegrationError(
-            f"solve_ivp failed ({type(exc).__name__}: {exc}); "
-            "the trajectory left the model's domain"
-        ) from None
-    if sol.status != 0 or sol.y.shape[1] != len(grid):
-        raise IntegrationError(
-            f"solve_ivp stopped early (status {sol.status}): {sol.message}; "
-            "the initial condition may leave the model's domain"
-        )
-    out = sol.y.T
-    if not np.all(np.isfinite(out)):
-        raise IntegrationError("solve_ivp returned a non-finite trajectory")
-    return out
-
-
-# --------------------------------------------------------------- interface
 def _resolve_backend(backend) -> str:
-    if backend not in _BACKENDS:
+    if not isinstance(backend, str) or backend not in _BACKENDS:
         raise ValueError(
-            f"backend must be one of {', '.join(map(repr, _BACKENDS))}; got {backend!r}"
+            f"backend must be one of {', '.join(map(repr, _BACKENDS))}; got {plain(backend)}"
         )
     if backend == "auto":
         return default_backend()
@@ -178,79 +161,291 @@ def _resolve_backend(backend) -> str:
     return backend
 
 
-def _prepare(kappa, x0, y0, t_max, n, model, gamma, vx0, vy0, backend, rod_start, damping):
-    """Validate every input and return what the integrators need."""
+def _tol(backend: str, tol) -> float:
+    if tol is None:
+        return float(np.finfo(float).eps) if backend == "heyoka" else SCIPY_RTOL
+    tol = check_finite("tol", tol)
+    if not 0 < tol < 1e-3:
+        raise ValueError(f"tol must satisfy 0 < tol < 1e-3; got {plain(tol)}")
+    return tol
+
+
+def rod_frequency(kappa: float, gamma: float) -> float:
+    """Angular frequency of the fast rod mode of the linearised 3-DOF model.
+
+    The larger root of ``gamma w**4 - (1/kappa + 1 + gamma) w**2 + 1/kappa = 0``
+    (the characteristic equation of the paper's Eq. (9), ``eq:generating
+    equations``), about ``1/sqrt(gamma kappa)`` at small ``kappa``.
+    """
+    b = 1 / kappa + 1 + gamma
+    disc = math.sqrt(max(b * b - 4 * gamma / kappa, 0.0))
+    return math.sqrt((b + disc) / (2 * gamma))
+
+
+def estimate_cost(model: str, kappa: float, gamma: float, t_max: float, backend: str) -> dict:
+    """Estimated cost of one run: fast rod periods, seconds.
+
+    The seconds are measured rates on an idle two-core machine, so only an
+    order of magnitude; the limits :data:`MAX_ROD_PERIODS` and
+    :data:`MAX_ESTIMATED_SECONDS` are applied to these numbers.
+    """
+    m = get_model(model, kappa)
+    periods = t_max * rod_frequency(kappa, gamma) / (2 * math.pi) if m.has_rod else 0.0
+    seconds = t_max * _SECONDS_PER_TIME[backend] + periods * _SECONDS_PER_ROD_PERIOD[backend]
+    return {"rod_periods": periods, "seconds": seconds}
+
+
+def _check_cost(name, m: Model, kappa, gamma, t_max, n, backend, damped):
+    """Refuse, before any allocation, runs too large or too long to finish."""
+    dim = m.dim + (1 if damped else 0)
+    nbytes = 8 * n * (2 * dim + 2)  # grid, integrator output and its copy, Trajectory
+    if nbytes > MAX_RECORD_BYTES:
+        raise ValueError(
+            f"n = {n} samples of the {name} model need about {nbytes / 2**30:.3g} GiB, more "
+            f"than the limit MAX_RECORD_BYTES = {MAX_RECORD_BYTES / 2**30:.3g} GiB: pass a "
+            f"smaller n (at most {MAX_RECORD_BYTES // (8 * (2 * dim + 2))}) or a shorter t_max"
+        )
+    cost = estimate_cost(name, kappa, gamma, t_max, backend)
+    if cost["rod_periods"] > MAX_ROD_PERIODS:
+        w = rod_frequency(kappa, gamma)
+        t_ok = MAX_ROD_PERIODS * 2 * math.pi / w
+        raise ValueError(
+            f"model={name!r} at kappa = {plain(kappa)} carries a fast rod mode of frequency "
+            f"{w:.3g} (about 1/sqrt(gamma kappa)): t_max = {plain(t_max)} spans "
+            f"{cost['rod_periods']:.3g} of its periods, estimated {cost['seconds']:.3g} s on "
+            f"{backend}; the limit is MAX_ROD_PERIODS = {MAX_ROD_PERIODS:.3g} periods "
+            f"(t_max <= {t_ok:.4g} at this kappa). At small kappa the rod follows the bob: use "
+            "model='reduced' or model='sphere', whose error is O(kappa)"
+        )
+    if cost["seconds"] > MAX_ESTIMATED_SECONDS:
+        raise ValueError(
+            f"model={name!r} to t_max = {plain(t_max)} on {backend} is estimated to take "
+            f"{cost['seconds']:.3g} s, more than the limit MAX_ESTIMATED_SECONDS = "
+            f"{MAX_ESTIMATED_SECONDS:g} s: use a shorter t_max"
+            + (" or backend='heyoka'" if backend == "scipy" else "")
+        )
+
+
+def _prepare(
+    kappa, x0, y0, t_max, *, n, model, gamma, vx0, vy0, backend, rod_start, damping, tol
+) -> _Run:
+    """Validate every input, check the cost, and bundle what the integrators need."""
     names = model_names()
     if not isinstance(model, str) or model not in names:
-        raise ValueError(f"model must be one of {', '.join(map(repr, names))}; got {model!r}")
+        raise ValueError(f"model must be one of {', '.join(map(repr, names))}; got {plain(model)}")
     kappa = check_kappa(kappa)
     gamma = check_gamma(gamma)
     x0, y0 = check_finite("x0", x0), check_finite("y0", y0)
     vx0, vy0 = check_finite("vx0", vx0), check_finite("vy0", vy0)
     damping = check_finite("damping", damping)
     if not 0 <= damping < 0.1:
-        raise ValueError(f"damping must satisfy 0 <= damping < 0.1; got {damping!r}")
+        raise ValueError(f"damping must satisfy 0 <= damping < 0.1; got {plain(damping)}")
     t_max = check_finite("t_max", t_max)
     if t_max <= 0:
-        raise ValueError(f"t_max must satisfy t_max > 0; got {t_max!r}")
+        raise ValueError(f"t_max must satisfy t_max > 0; got {plain(t_max)}")
     if n is None:
-        n = int(math.ceil(SAMPLES_PER_UNIT_TIME * t_max)) + 1
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
-        raise ValueError(f"n (number of samples) must be an integer n >= 2; got {n!r}")
-    if n < 2:
-        raise ValueError(f"n (number of samples) must be an integer n >= 2; got {n!r}")
+        n_float = SAMPLES_PER_UNIT_TIME * t_max
+        n = int(math.ceil(n_float)) + 1 if n_float < 2**62 else 2**62
+    else:
+        n = check_int("n", n, minimum=2, meaning="number of samples")
     if rod_start not in _ROD_STARTS:
-        raise ValueError(f"rod_start must be one of {_ROD_STARTS}; got {rod_start!r}")
+        raise ValueError(f"rod_start must be one of {_ROD_STARTS}; got {plain(rod_start)}")
     if model in ("exact", "sphere") and x0 * x0 + y0 * y0 >= 1:
         raise ValueError(
             f"the {model} model needs the bob below the suspension: x0**2 + y0**2 < 1; "
-            f"got x0={x0!r}, y0={y0!r}"
+            f"got x0={plain(x0)}, y0={plain(y0)}"
         )
     backend = _resolve_backend(backend)
+    tol = _tol(backend, tol)
     m = get_model(model, kappa)
+    _check_cost(model, m, kappa, gamma, t_max, n, backend, damping != 0)
     if m.has_rod:
         r = kappa / (1 - kappa) if rod_start == "slow" else 0.0
         state0 = [x0, y0, r * x0, vx0, vy0, r * vx0]
     else:
         state0 = [x0, y0, vx0, vy0]
-    grid = np.linspace(0.0, t_max, int(n))
-    return m, kappa, gamma, damping, x0, y0, vx0, vy0, grid, state0, backend
+    if damping != 0:
+        state0.append(0.0)  # the dissipated work W
+    return _Run(
+        name=model,
+        model=m,
+        kappa=kappa,
+        gamma=gamma,
+        damping=damping,
+        x0=x0,
+        y0=y0,
+        vx0=vx0,
+        vy0=vy0,
+        grid=np.linspace(0.0, t_max, n),
+        state0=state0,
+        backend=backend,
+        tol=tol,
+    )
 
 
-def _trajectory(out, m, model, kappa, gamma, damping, x0, y0, vx0, vy0, grid, backend, tol):
-    if m.has_rod:
-        x, y, X, vx, vy, vX = out.T
+# ------------------------------------------------------------------ heyoka
+_TA_CACHE: dict[tuple, object] = {}
+_TA_LOCKS: dict[tuple, threading.Lock] = {}
+_CACHE_LOCK = threading.Lock()
+
+
+def _ta_key(model: Model, tol: float, damped: bool) -> tuple:
+    return (model.name, model.variables[2], tol, damped)  # variables tell rigid variants
+
+
+def _compiled(model: Model, tol: float, damped: bool = False):
+    """The heyoka integrator for ``model``, compiled once per process.
+
+    ``kappa``, ``gamma`` (and ``damping`` for the damped variant, whose state
+    carries the dissipated work last) are runtime parameters ``par[0]``,
+    ``par[1]``, ``par[2]``.
+    """
+    key = _ta_key(model, tol, damped)
+    with _CACHE_LOCK:
+        ta = _TA_CACHE.get(key)
+        if ta is None:
+            names = model.variables + (("W",) if damped else ())
+            syms = list(_hy.make_vars(*names))
+            if damped:
+                rhs = damped_rhs(model, syms, _hy.par[0], _hy.par[1], _hy.par[2], _hy.sqrt)
+            else:
+                rhs = model.rhs(syms, _hy.par[0], _hy.par[1], _hy.sqrt)
+            ta = _hy.taylor_adaptive(list(zip(syms, rhs, strict=True)), [0.0] * len(syms), tol=tol)
+            _TA_CACHE[key] = ta
+            _TA_LOCKS[key] = threading.Lock()
+        return ta, _TA_LOCKS[key]
+
+
+class _Interrupted(Exception):
+    """A sweep was stopped (Ctrl-C) while this run was integrating."""
+
+
+def _run_heyoka(ta, run: _Run, stop: threading.Event | None = None):
+    ta.time = 0.0
+    ta.state[:] = run.state0
+    ta.pars[:] = [run.kappa, run.gamma, run.damping][: len(ta.pars)]
+    # The callback runs between Taylor steps: in the main thread it lets
+    # Python raise KeyboardInterrupt; in a worker it stops on ``stop``.
+    if stop is None:
+
+        def callback(_ta):
+            return True
+
     else:
-        x, y, vx, vy = out.T
-        X = vX = np.zeros_like(x) if model in ("rod", "exact") else None
+
+        def callback(_ta):
+            return not stop.is_set()
+
+    res = ta.propagate_grid(run.grid, callback=callback)
+    outcome, out = res[0], res[-1]
+    if stop is not None and stop.is_set():
+        raise _Interrupted
+    if outcome != _hy.taylor_outcome.time_limit:
+        raise IntegrationError(
+            f"heyoka stopped at t = {ta.time:.6g} of {run.grid[-1]:.6g} with outcome {outcome}; "
+            "the initial condition may leave the model's domain"
+        )
+    out = np.array(out, copy=True)
+    if out.shape[0] != len(run.grid) or not np.all(np.isfinite(out)):
+        raise IntegrationError("heyoka returned a truncated or non-finite trajectory")
+    return out
+
+
+def _heyoka(run: _Run):
+    ta, lock = _compiled(run.model, run.tol, run.damped)
+    with lock:
+        return _run_heyoka(ta, run)
+
+
+# ------------------------------------------------------------------- scipy
+def _scipy(run: _Run):
+    from scipy.integrate import solve_ivp
+
+    rtol = max(run.tol, 1e-13)
+    try:
+        sol = solve_ivp(
+            float_rhs(run.model, run.kappa, run.gamma, run.damping),
+            (0.0, float(run.grid[-1])),
+            np.asarray(run.state0, dtype=float),
+            method="DOP853",
+            t_eval=run.grid,
+            rtol=rtol,
+            atol=SCIPY_ATOL,
+        )
+    except (ZeroDivisionError, ValueError, OverflowError) as exc:  # math domain errors
+        raise IntegrationError(
+            f"solve_ivp failed ({type(exc).__name__}: {exc}); "
+            "the trajectory left the model's domain"
+        ) from None
+    if sol.status != 0 or sol.y.shape[1] != len(run.grid):
+        raise IntegrationError(
+            f"solve_ivp stopped early (status {sol.status}): {sol.message}; "
+            "the initial condition may leave the model's domain"
+        )
+    out = sol.y.T
+    if not np.all(np.isfinite(out)):
+        raise IntegrationError("solve_ivp returned a non-finite trajectory")
+    return out
+
+
+# --------------------------------------------------------------- interface
+def _trajectory(out: np.ndarray, run: _Run) -> Trajectory:
+    m = run.model
+    cols = out.T
+    dissipated = cols[m.dim] if run.damped else None
+    if m.has_rod:
+        x, y, X, vx, vy, vX = cols[: m.dim]
+    else:
+        x, y, vx, vy = cols[: m.dim]
+        X = vX = np.zeros_like(x) if run.name in ("rod", "exact") else None
     return Trajectory(
-        t=grid,
+        t=run.grid,
         x=x,
         y=y,
         vx=vx,
         vy=vy,
         X=X,
         vX=vX,
-        model=model,
-        kappa=kappa,
-        gamma=gamma,
-        x0=x0,
-        y0=y0,
-        vx0=vx0,
-        vy0=vy0,
-        backend=backend,
-        tol=tol,
-        damping=damping,
+        model=run.name,
+        kappa=run.kappa,
+        gamma=run.gamma,
+        x0=run.x0,
+        y0=run.y0,
+        vx0=run.vx0,
+        vy0=run.vy0,
+        backend=run.backend,
+        tol=run.tol,
+        damping=run.damping,
+        dissipated=dissipated,
     )
 
 
-def _tol(backend, tol):
-    if tol is None:
-        return float(np.finfo(float).eps) if backend == "heyoka" else SCIPY_RTOL
-    tol = check_finite("tol", tol)
-    if not 0 < tol < 1e-3:
-        raise ValueError(f"tol must satisfy 0 < tol < 1e-3; got {tol!r}")
-    return tol
+def _check_energy(traj: Trajectory) -> Trajectory:
+    """Reject a run that silently lost accuracy (e.g. a singular chart).
+
+    For a damped run the balance includes the work the damping dissipated
+    (integrated alongside the state), so the check is never skipped.
+    """
+    drift = traj.energy_drift()
+    if not drift < MAX_ENERGY_DRIFT:
+        r2 = float(np.max(traj.x**2 + traj.y**2))
+        hint = (
+            f"; the bob came within {1 - r2:.1e} of x**2 + y**2 = 1, where the {traj.model} "
+            "model's coordinates are singular"
+            if traj.model in ("exact", "sphere") and r2 > 0.99
+            else ""
+        )
+        what = "energy balance (with the dissipated work)" if traj.damping else "energy drift"
+        raise IntegrationError(
+            f"the integration lost accuracy: relative {what} {drift:.1e} exceeds "
+            f"{MAX_ENERGY_DRIFT:.0e}{hint}. Use smaller release amplitudes or velocities."
+        )
+    return traj
+
+
+def _integrate(run: _Run) -> Trajectory:
+    out = _heyoka(run) if run.backend == "heyoka" else _scipy(run)
+    return _check_energy(_trajectory(out, run))
 
 
 def simulate(
@@ -258,13 +453,13 @@ def simulate(
     x0: float,
     y0: float,
     t_max: float,
+    *,
     n: int | None = None,
     model: str = "reduced",
     gamma: float = DEFAULT_GAMMA,
     vx0: float = 0.0,
     vy0: float = 0.0,
     backend: str = "auto",
-    *,
     rod_start: str = "slow",
     tol: float | None = None,
     damping: float = 0.0,
@@ -282,7 +477,7 @@ def simulate(
         Length of the run in units of ``1/omega_y``, ``t_max > 0``.
     n : int, optional
         Number of evenly spaced samples on ``[0, t_max]`` (``n >= 2``).
-        Default ``ceil(4 t_max) + 1``.
+        Default ``ceil(4 t_max) + 1``. Keyword-only, like every option below.
     model : {"reduced", "linear", "sphere", "rod", "exact"}
         See :mod:`pendulum.models`.
     gamma : float
@@ -293,15 +488,18 @@ def simulate(
         ``"auto"`` picks heyoka where it imports.
     rod_start : {"slow", "rest"}
         ``rod`` and ``exact`` only. ``"slow"`` starts the rod on the slow
-        manifold ``X0 = kappa/(1-kappa) x0`` (``eq:equivalent X``) so that the
-        fast rod mode is not rung; ``"rest"`` starts it undeflected.
+        manifold ``X0 = kappa/(1-kappa) x0`` (the paper's Eq. (16),
+        ``eq:equivalent X``) so that the fast rod mode is not rung; ``"rest"``
+        starts it undeflected.
     tol : float, optional
         Integrator tolerance (heyoka ``tol`` or scipy ``rtol``).
     damping : float
         Linear viscous damping rate of the bob, ``0 <= damping < 0.1``: adds
         ``-2 damping (vx, vy)`` to the accelerations, so a small oscillation
         decays as ``exp(-damping t)``. Default 0 (the paper's conservative
-        models); with damping the energy is no longer conserved.
+        models). With damping the integrator also integrates the dissipated
+        work (``Trajectory.dissipated``), and the accuracy check holds the
+        energy plus that work constant.
 
     Returns
     -------
@@ -310,9 +508,13 @@ def simulate(
     Raises
     ------
     ValueError
-        For any invalid input; the message names the parameter and its range.
+        For any invalid input (the message names the parameter and its
+        range), and, before any work, for a run beyond the limits
+        :data:`MAX_RECORD_BYTES`, :data:`MAX_ROD_PERIODS` (tiny ``kappa`` in
+        the 3-DOF models) or :data:`MAX_ESTIMATED_SECONDS`.
     IntegrationError
-        If the integrator stops before ``t_max``.
+        If the integrator stops before ``t_max`` or the energy balance is
+        off by more than :data:`MAX_ENERGY_DRIFT`.
 
     Examples
     --------
@@ -321,43 +523,103 @@ def simulate(
     >>> traj.x[0], traj.y[0]
     (0.04, 0.08)
     """
-    m, kappa, gamma, damping, x0, y0, vx0, vy0, grid, state0, backend = _prepare(
-        kappa, x0, y0, t_max, n, model, gamma, vx0, vy0, backend, rod_start, damping
+    run = _prepare(
+        kappa,
+        x0,
+        y0,
+        t_max,
+        n=n,
+        model=model,
+        gamma=gamma,
+        vx0=vx0,
+        vy0=vy0,
+        backend=backend,
+        rod_start=rod_start,
+        damping=damping,
+        tol=tol,
     )
-    tol = _tol(backend, tol)
-    run = _heyoka if backend == "heyoka" else _scipy
-    out = run(m, state0, kappa, gamma, damping, grid, tol)
-    traj = _trajectory(out, m, model, kappa, gamma, damping, x0, y0, vx0, vy0, grid, backend, tol)
-    return _check_energy(traj)
+    return _integrate(run)
 
 
-#: An undamped run whose relative energy drift exceeds this is rejected.
-#: Healthy runs drift by ~1e-14 (heyoka) or ~1e-11 (scipy).
-MAX_ENERGY_DRIFT = 1e-6
+# ------------------------------------------------------------------ sweeps
+def _failed_point(i: int, run: _Run, exc: Exception) -> Exception:
+    """The same error, saying which point of the sweep failed."""
+    new = type(exc)(f"point {i} of the sweep ({run.where}): {exc}")
+    new.__cause__ = exc
+    return new
 
 
-def _check_energy(traj: Trajectory) -> Trajectory:
-    """Reject a run that silently lost accuracy (e.g. a singular chart)."""
-    if traj.damping != 0:
-        return traj
-    drift = traj.energy_drift()
-    if not drift < MAX_ENERGY_DRIFT:
-        r2 = float(np.max(traj.x**2 + traj.y**2))
-        hint = (
-            f"; the bob came within {1 - r2:.1e} of x**2 + y**2 = 1, where the exact "
-            "model's coordinates are singular"
-            if traj.model == "exact" and r2 > 0.99
-            else ""
-        )
-        raise IntegrationError(
-            f"the integration lost accuracy: relative energy drift {drift:.1e} exceeds "
-            f"{MAX_ENERGY_DRIFT:.0e}{hint}. Use smaller release amplitudes or velocities."
-        )
-    return traj
+def _ignore_sigint():  # pragma: no cover - runs in the worker processes
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
-def _simulate_kw(kw):
-    return simulate(**kw)
+def _integrate_indexed(item):  # pragma: no cover - runs in the worker processes
+    i, run = item
+    try:
+        return i, _integrate(run), None
+    except (IntegrationError, ValueError) as exc:
+        return i, None, exc
+
+
+def _sweep_heyoka(runs: list[_Run], workers: int, bar) -> list[Trajectory]:
+    local = threading.local()
+    stop = threading.Event()
+
+    def work(i):
+        run = runs[i]
+        cache = getattr(local, "cache", None)
+        if cache is None:
+            cache = local.cache = {}
+        key = _ta_key(run.model, run.tol, run.damped)
+        if key not in cache:
+            ta, lock = _compiled(run.model, run.tol, run.damped)
+            with lock:
+                cache[key] = copy.deepcopy(ta)
+        try:
+            return _check_energy(_trajectory(_run_heyoka(cache[key], run, stop), run))
+        except (IntegrationError, ValueError) as exc:
+            raise _failed_point(i, run, exc) from exc
+
+    results: list[Trajectory] = [None] * len(runs)  # type: ignore[list-item]
+    pool = ThreadPoolExecutor(max_workers=workers)
+    try:
+        futures = [pool.submit(work, i) for i in range(len(runs))]
+        for i, f in enumerate(futures):
+            results[i] = f.result()
+            bar.update(1)
+    except BaseException:  # Ctrl-C or a failing point: stop everything now
+        stop.set()
+        pool.shutdown(wait=True, cancel_futures=True)
+        raise
+    pool.shutdown(wait=True)
+    return results
+
+
+def _sweep_scipy(runs: list[_Run], workers: int, bar) -> list[Trajectory]:
+    results: list[Trajectory] = [None] * len(runs)  # type: ignore[list-item]
+    if workers == 1 or len(runs) == 1:
+        for i, run in enumerate(runs):
+            try:
+                results[i] = _integrate(run)
+            except (IntegrationError, ValueError) as exc:
+                raise _failed_point(i, run, exc) from exc
+            bar.update(1)
+        return results
+    # Workers ignore SIGINT: Ctrl-C reaches the parent, which terminates them.
+    pool = multiprocessing.Pool(min(workers, len(runs)), initializer=_ignore_sigint)
+    try:
+        for i, traj, exc in pool.imap(_integrate_indexed, list(enumerate(runs))):
+            if exc is not None:
+                raise _failed_point(i, runs[i], exc) from exc
+            results[i] = traj
+            bar.update(1)
+    except BaseException:
+        pool.terminate()
+        pool.join()
+        raise
+    pool.close()
+    pool.join()
+    return results
 
 
 def simulate_many(
@@ -365,13 +627,13 @@ def simulate_many(
     x0,
     y0,
     t_max: float,
+    *,
     n: int | None = None,
     model: str = "reduced",
     gamma=DEFAULT_GAMMA,
     vx0=0.0,
     vy0=0.0,
     backend: str = "auto",
-    *,
     rod_start: str = "slow",
     tol: float | None = None,
     damping: float = 0.0,
@@ -383,119 +645,78 @@ def simulate_many(
     ``kappa``, ``x0``, ``y0``, ``gamma``, ``vx0`` and ``vy0`` broadcast
     against each other; ``t_max`` and ``n`` are shared. The heyoka backend
     runs copies of the compiled integrator on a thread pool (heyoka releases
-    the GIL); the scipy backend uses a process pool.
+    the GIL); the scipy backend uses a process pool. Every point is validated
+    (and its cost checked) before any work starts.
+
+    Ctrl-C stops the sweep within a fraction of a second on both backends:
+    running integrations stop, pending ones are cancelled, worker processes
+    are terminated, and ``KeyboardInterrupt`` propagates.
 
     Parameters
     ----------
     workers : int, optional
         Number of threads/processes, default ``os.cpu_count()``.
     progress : bool
-        Show a progress bar (tqdm) while the sweep runs.
+        Show a progress bar (:func:`pendulum.progress.progress_bar`) while
+        the sweep runs.
 
     Returns
     -------
     list of Trajectory
         In the (flattened, C-order) order of the broadcast inputs.
 
+    Raises
+    ------
+    ValueError, IntegrationError
+        As :func:`simulate`; for a failing point, the message starts with
+        ``point i of the sweep (model=..., kappa=..., x0=..., y0=...)``.
+
     See Also
     --------
     simulate : the meaning of every other parameter.
     """
-    arrays = np.broadcast_arrays(
-        *(np.asarray(v, dtype=float) for v in (kappa, x0, y0, gamma, vx0, vy0))
-    )
-    cases = [
-        dict(
-            kappa=float(k),
-            x0=float(a),
-            y0=float(b),
-            t_max=t_max,
-            n=n,
-            model=model,
-            gamma=float(g),
-            vx0=float(u),
-            vy0=float(v),
-            backend=backend,
-            rod_start=rod_start,
-            tol=tol,
-            damping=damping,
-        )
-        for k, a, b, g, u, v in zip(*(arr.ravel() for arr in arrays), strict=True)
-    ]
-    if not cases:
-        return []
-    prepared = [
-        _prepare(
-            c["kappa"],
-            c["x0"],
-            c["y0"],
-            t_max,
-            n,
-            model,
-            c["gamma"],
-            c["vx0"],
-            c["vy0"],
-            backend,
-            rod_start,
-            damping,
-        )
-        for c in cases
-    ]  # validate everything before starting any work
-    resolved = prepared[0][-1]
-    workers = workers or os.cpu_count() or 1
-    bar = _progress_bar(len(cases), progress)
-    results: list[Trajectory] = [None] * len(cases)  # type: ignore[list-item]
-    if resolved == "heyoka":
-        tol_ = _tol("heyoka", tol)
-        local = threading.local()
-
-        def work(i):
-            m, kap, gam, dam, a, b, u, v, grid, state0, _ = prepared[i]
-            cache = getattr(local, "cache", None)
-            if cache is None:
-                cache = local.cache = {}
-            key = _ta_key(m, tol_, dam != 0)
-            if key not in cache:
-                ta, lock = _compiled(m, tol_, dam != 0)
-                with lock:
-                    cache[key] = copy.deepcopy(ta)
-            out = _run_heyoka(cache[key], state0, kap, gam, dam, grid)
-            return _check_energy(
-                _trajectory(out, m, model, kap, gam, dam, a, b, u, v, grid, "heyoka", tol_)
-            )
-
-        with ThreadPoolExecutor(max_workers=workers) as pool:
-            futures = [pool.submit(work, i) for i in range(len(cases))]
-            for i, f in enumerate(futures):
-                results[i] = f.result()
-                bar.update(1)
-    else:
-        if workers == 1 or len(cases) == 1:
-            for i, c in enumerate(cases):
-                results[i] = simulate(**c)
-                bar.update(1)
-        else:
-            with ProcessPoolExecutor(max_workers=workers) as pool:
-                for i, traj in enumerate(pool.map(_simulate_kw, cases)):
-                    results[i] = traj
-                    bar.update(1)
-    bar.close()
-    return results
-
-
-class _NoBar:
-    def update(self, k):
-        pass
-
-    def close(self):
-        pass
-
-
-def _progress_bar(total, enabled):
-    if not enabled:
-        return _NoBar()
     try:
-        from tqdm.auto import tqdm
-    except ImportError:  # pragma: no cover
-        return _NoBar()
-    return tqdm(total=total, desc="simulating", unit="run")
+        arrays = np.broadcast_arrays(
+            *(np.asarray(v, dtype=float) for v in (kappa, x0, y0, gamma, vx0, vy0))
+        )
+    except (TypeError, ValueError) as exc:
+        raise ValueError(
+            f"kappa, x0, y0, gamma, vx0 and vy0 must be numbers or arrays that broadcast "
+            f"together ({exc})"
+        ) from None
+    if workers is not None:
+        workers = check_int("workers", workers, minimum=1)
+    points = list(zip(*(arr.ravel() for arr in arrays), strict=True))
+    runs = []
+    for i, (k, a, b, g, u, v) in enumerate(points):  # validate everything before any work
+        try:
+            runs.append(
+                _prepare(
+                    k,
+                    a,
+                    b,
+                    t_max,
+                    n=n,
+                    model=model,
+                    gamma=g,
+                    vx0=u,
+                    vy0=v,
+                    backend=backend,
+                    rod_start=rod_start,
+                    damping=damping,
+                    tol=tol,
+                )  # fmt: skip
+            )
+        except ValueError as exc:
+            if len(points) == 1:
+                raise
+            raise ValueError(
+                f"point {i} of the sweep (kappa={plain(k)}, x0={plain(a)}, y0={plain(b)}): {exc}"
+            ) from None
+    if not runs:
+        return []
+    workers = workers or os.cpu_count() or 1
+    with progress_bar(len(runs), enabled=progress, desc="simulating") as bar:
+        if runs[0].backend == "heyoka":
+            return _sweep_heyoka(runs, workers, bar)
+        return _sweep_scipy(runs, workers, bar)

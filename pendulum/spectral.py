@@ -6,6 +6,9 @@
   the ``nafflib`` package), with an FFT fallback (``method="fft"``).
 * :func:`modulation` — the paper's quantities σ_x, σ_x′, σ_y, σ_y′, Δσ, ζ_x,
   ζ_y and T from a trajectory, as a :class:`~pendulum.records.Modulation`.
+* :func:`modulation_of` — the same from bare arrays ``x``, ``y`` sampled every
+  ``dt`` (measured data, a record that is not a simulation);
+  :func:`modulation` is a thin wrapper over it.
 
 All frequencies are angular (rad per unit time); for a trajectory that is
 units of ``omega_y``.
@@ -19,8 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .params import check_finite
-from .records import Modulation, Trajectory
+from .params import check_finite, check_int, plain
+from .records import Modulation, Trajectory, check_finite_array
 
 __all__ = [
     "Spectrum",
@@ -28,9 +31,12 @@ __all__ = [
     "spectrum",
     "peaks",
     "modulation",
+    "modulation_of",
+    "hann",
     "ModulationWarning",
     "ANALYSIS_DT",
     "ZERO_DELTA_SIGMA",
+    "MAX_DECAY",
 ]
 
 #: Sampling interval that :func:`modulation` decimates to (Nyquist π > 3σ).
@@ -39,6 +45,13 @@ ANALYSIS_DT = 1.0
 #: (about 1e-13 on clean records) and far below any physical Δσ here
 #: (Δσ ≈ κ/2 for small amplitudes).
 ZERO_DELTA_SIGMA = 1e-9
+#: A damped record is measured only while ``damping * t_record`` stays below
+#: this (the amplitude falls by at most 63 %). With the decay divided out its
+#: lines then give the modulation at the mid-record amplitude to within the
+#: accuracy of an undamped record of the same length (checked against
+#: undamped runs in ``tests/test_bad_input_core.py``). Longer records are
+#: refused with the usable window.
+MAX_DECAY = 1.0
 
 
 class ModulationWarning(UserWarning):
@@ -93,30 +106,28 @@ class Peaks:
         return int(np.argmin(np.abs(self.frequency - omega)))
 
 
-def _check_signal(signal, dt, n):
+def _check_signal(signal, dt, n, name="signal"):
     x = np.asarray(signal)
     if x.ndim != 1:
-        raise ValueError(f"signal must be one-dimensional; got shape {x.shape}")
+        raise ValueError(f"{name} must be one-dimensional; got shape {x.shape}")
     if np.iscomplexobj(x):
-        raise ValueError("signal must be real")
+        raise ValueError(f"{name} must be real")
     if len(x) < 16:
-        raise ValueError(f"signal must have at least 16 samples; got {len(x)}")
-    x = x.astype(float)
-    if not np.all(np.isfinite(x)):
-        raise ValueError("signal must be finite (it contains NaN or inf)")
+        raise ValueError(f"{name} must have at least 16 samples; got {len(x)}")
+    x = check_finite_array(name, x)
     dt = check_finite("dt", dt)
     if dt <= 0:
-        raise ValueError(f"dt must satisfy dt > 0; got {dt!r}")
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise ValueError(f"n (number of lines) must be an integer n >= 1; got {n!r}")
-    return x, dt, int(n)
+        raise ValueError(f"dt must satisfy dt > 0; got {plain(dt)}")
+    n = check_int("n", n, minimum=1, meaning="number of lines")
+    return x, dt, n
 
 
-def _hann(N: int) -> np.ndarray:
+def hann(N: int) -> np.ndarray:
+    """The periodic Hann window of ``N`` samples (peak 1, mean 1/2)."""
     return 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(N) / N)
 
 
-def spectrum(traj: Trajectory, component: str = "x", pad: int = 4) -> Spectrum:
+def spectrum(traj: Trajectory, component: str = "x", *, pad: int = 4) -> Spectrum:
     """Hann-windowed FFT amplitude spectrum of one component, for plots.
 
     Parameters
@@ -130,15 +141,18 @@ def spectrum(traj: Trajectory, component: str = "x", pad: int = 4) -> Spectrum:
     -------
     Spectrum
     """
+    if not isinstance(traj, Trajectory):
+        raise ValueError(
+            f"traj must be a Trajectory (from pendulum.simulate); got {type(traj).__name__}"
+        )
     if component not in ("x", "y", "X"):
-        raise ValueError(f"component must be 'x', 'y' or 'X'; got {component!r}")
+        raise ValueError(f"component must be 'x', 'y' or 'X'; got {plain(component)}")
     sig = getattr(traj, component)
     if sig is None:
         raise ValueError(f"component 'X' needs the 'rod' or 'exact' model; got {traj.model!r}")
-    if isinstance(pad, bool) or not isinstance(pad, int) or pad < 1:
-        raise ValueError(f"pad must be an integer >= 1; got {pad!r}")
-    x, dt, _ = _check_signal(sig, traj.dt, 1)
-    w = _hann(len(x))
+    pad = check_int("pad", pad, minimum=1)
+    x, dt, _ = _check_signal(sig, traj.dt, 1, name=f"traj.{component}")
+    w = hann(len(x))
     nfft = pad * len(x)
     amp = np.abs(np.fft.rfft((x - x.mean()) * w, n=nfft)) * 2 / w.sum()
     omega = 2 * np.pi * np.fft.rfftfreq(nfft, d=dt)
@@ -148,21 +162,30 @@ def spectrum(traj: Trajectory, component: str = "x", pad: int = 4) -> Spectrum:
 def _naff_lines(x: np.ndarray, n: int):
     import nafflib
 
+    # Scale to unit peak first: NAFF squares the signal, which overflows for
+    # amplitudes near 1e300 and loses precision near 1e-300.
+    scale = float(np.max(np.abs(x)))
     # Complex NAFF on the real signal finds the +/- pairs; combine them.
-    amps, freqs = nafflib.naff(x.astype(complex), num_harmonics=2 * n + 1)
-    amps, freqs = np.asarray(amps), np.asarray(freqs)
+    amps, freqs = nafflib.naff((x / scale).astype(complex), num_harmonics=2 * n + 1)
+    amps, freqs = np.asarray(amps) * scale, np.asarray(freqs)
+    dc = 0.01 / len(x)  # far below the resolution 1/N (cycles per sample)
     out_f, out_c = [], []
     used = np.zeros(len(freqs), bool)
     for i in np.argsort(-np.abs(amps)):
-        if used[i] or freqs[i] <= 0:
+        if used[i]:
             continue
-        used[i] = True
-        partner = np.flatnonzero(~used & (np.abs(freqs + freqs[i]) < 1e-6))
-        c = amps[i] + (np.conj(amps[partner[0]]) if len(partner) else np.conj(amps[i]))
-        if len(partner):
-            used[partner[0]] = True
-        out_f.append(freqs[i])
-        out_c.append(c)
+        if abs(freqs[i]) < dc:  # the mean: one line at frequency 0, no partner
+            used[i] = True
+            out_f.append(0.0)
+            out_c.append(amps[i])
+        elif freqs[i] > 0:
+            used[i] = True
+            partner = np.flatnonzero(~used & (np.abs(freqs + freqs[i]) < 1e-6))
+            c = amps[i] + (np.conj(amps[partner[0]]) if len(partner) else np.conj(amps[i]))
+            if len(partner):
+                used[partner[0]] = True
+            out_f.append(freqs[i])
+            out_c.append(c)
         if len(out_f) == n:
             break
     return np.array(out_f), np.array(out_c)
@@ -171,7 +194,7 @@ def _naff_lines(x: np.ndarray, n: int):
 def _fft_lines(x: np.ndarray, n: int):
     # Hann window, local maxima, parabolic interpolation of log amplitude.
     N = len(x)
-    w = _hann(N)
+    w = hann(N)
     X = np.fft.rfft((x - x.mean()) * w)
     mag = np.abs(X)
     idx = np.flatnonzero((mag[1:-1] > mag[:-2]) & (mag[1:-1] >= mag[2:])) + 1
@@ -188,7 +211,7 @@ def _fft_lines(x: np.ndarray, n: int):
     return np.array(f), np.array(c)
 
 
-def peaks(signal, dt: float, n: int = 4, method: str = "naff") -> Peaks:
+def peaks(signal, dt: float, *, n: int = 4, method: str = "naff") -> Peaks:
     """Precise spectral lines of a real, evenly sampled signal.
 
     Parameters
@@ -214,8 +237,24 @@ def peaks(signal, dt: float, n: int = 4, method: str = "naff") -> Peaks:
     -------
     Peaks
         Lines sorted by decreasing amplitude, frequencies in ``[0, π/dt]``.
+        A non-zero mean is a line at frequency 0 with the mean's magnitude
+        (NAFF; the FFT method removes the mean).
+
+    Raises
+    ------
+    ValueError
+        For a signal that is not one-dimensional, real and finite (naming
+        the first bad index), has fewer than 16 samples, or is constant (a
+        constant has no lines to measure).
     """
     x, dt, n = _check_signal(signal, dt, n)
+    if method not in ("naff", "fft"):
+        raise ValueError(f"method must be 'naff' or 'fft'; got {plain(method)}")
+    if np.ptp(x) == 0:
+        raise ValueError(
+            f"signal is constant (every sample is {plain(float(x[0]))}): it has no "
+            "oscillating lines to measure"
+        )
     if method == "naff":
         q, c = _naff_lines(x, n)
     elif method == "fft":
@@ -227,11 +266,6 @@ def peaks(signal, dt: float, n: int = 4, method: str = "naff") -> Peaks:
     return Peaks(
         frequency=2 * np.pi * q / dt, amplitude=np.abs(c), phase=np.angle(c), method=method
     )
-
-
-def _decimate(traj: Trajectory, analysis_dt: float):
-    stride = max(1, int(round(analysis_dt / traj.dt)))
-    return traj.x[::stride], traj.y[::stride], traj.dt * stride
 
 
 def _side(p: Peaks, main: int, target: float, spacing: float):
@@ -254,22 +288,33 @@ def _signed_ratio(p: Peaks, side: int, main: int) -> float:
 
 
 def modulation(
-    traj: Trajectory, n_lines: int = 6, method: str = "naff", analysis_dt: float = ANALYSIS_DT
+    traj: Trajectory,
+    *,
+    n_lines: int = 6,
+    method: str = "naff",
+    analysis_dt: float = ANALYSIS_DT,
 ) -> Modulation:
     """Measure the modulation of a trajectory from its spectral lines.
 
     σ_x and σ_y are the strongest lines of x and y. The side lines are those
     nearest ``σ_x′ = 2σ_y − σ_x`` and ``σ_y′ = 2σ_x − σ_y`` (the paper's
-    ``eq:x & y final``); a line counts only if it lies within a quarter of
-    the line spacing ``2|Δσ|`` of that target. ``ζ`` is the side amplitude
-    over the main amplitude, negative when the two are in antiphase at
-    ``t = 0`` (so, for release from rest, comparable in sign with the paper's
-    ``ζ_x``). ``T = π/|Δσ|`` (``eq:T``).
+    Eq. (39), ``eq:x & y final``); a line counts only if it lies within a
+    quarter of the line spacing ``2|Δσ|`` of that target. ``ζ`` is the side
+    amplitude over the main amplitude, negative when the two are in antiphase
+    at ``t = 0`` (so, for release from rest, comparable in sign with the
+    paper's ``ζ_x``). ``T = π/|Δσ|`` (Eq. (40), ``eq:T``).
 
     When ``|Δσ| < ZERO_DELTA_SIGMA`` there is no modulation (for instance
     ``kappa = 0`` released from rest, which stays planar): ``period`` and the
     side lines are ``None``, ζ is 0. When one component is identically zero
     (release on an axis) its fields are ``None``.
+
+    A damped record (``traj.damping > 0``) is measured with the decay
+    ``exp(-damping t)`` divided out, and describes the motion at the
+    amplitude it has in the middle of the record (``meta["amplitude_factor_mid"]``
+    is that factor); it must be short against the decay time,
+    ``damping * t_record <= MAX_DECAY``, or the call refuses and says which
+    window is usable.
 
     Parameters
     ----------
@@ -286,32 +331,139 @@ def modulation(
     Modulation
         With ``source="numerics"``; ``meta`` holds the line tables.
 
+    Raises
+    ------
+    ValueError
+        For a non-finite sample (naming the array and index), a record too
+        short, a bob that never moves, or a damped record too long.
+
     Warns
     -----
     ModulationWarning
         If the record holds fewer than two modulation periods.
+
+    See Also
+    --------
+    modulation_of : the same measurement on bare arrays.
     """
     if not isinstance(traj, Trajectory):
-        raise ValueError(f"traj must be a Trajectory (from pendulum.simulate); got {type(traj)}")
-    if isinstance(n_lines, bool) or not isinstance(n_lines, int) or n_lines < 2:
-        raise ValueError(f"n_lines must be an integer >= 2; got {n_lines!r}")
+        raise ValueError(
+            f"traj must be a Trajectory (from pendulum.simulate); got {type(traj).__name__}"
+        )
     analysis_dt = check_finite("analysis_dt", analysis_dt)
     if not 0 < analysis_dt <= 1.0:
         raise ValueError(
-            f"analysis_dt must satisfy 0 < analysis_dt <= 1 (Nyquist); got {analysis_dt}"
+            f"analysis_dt must satisfy 0 < analysis_dt <= 1 (Nyquist); got {plain(analysis_dt)}"
         )
-    x, y, dt = _decimate(traj, analysis_dt)
+    x = check_finite_array("traj.x", traj.x)  # the whole record, before decimation
+    y = check_finite_array("traj.y", traj.y)
+    stride = max(1, int(round(analysis_dt / traj.dt)))
+    meta = dict(traj.params)
+    return _measure(
+        x[::stride],
+        y[::stride],
+        traj.dt * stride,
+        n_lines=n_lines,
+        method=method,
+        damping=traj.damping,
+        t0=float(traj.t[0]),
+        meta=meta,
+        stacklevel=3,
+    )
+
+
+def modulation_of(
+    x,
+    y,
+    dt: float,
+    *,
+    n_lines: int = 6,
+    method: str = "naff",
+    damping: float = 0.0,
+    t0: float = 0.0,
+) -> Modulation:
+    """Measure the modulation of bare arrays ``x``, ``y`` sampled every ``dt``.
+
+    The array-level core of :func:`modulation`, for records that are not a
+    :class:`~pendulum.records.Trajectory` (measured data). The arrays are
+    analysed as given (no decimation), so ``dt`` must resolve the lines:
+    ``0 < dt <= 1`` (Nyquist ``π/dt`` above the third harmonic).
+
+    Parameters
+    ----------
+    x, y : array_like
+        Evenly sampled, finite, one-dimensional, of one length (``>= 64``).
+    dt : float
+        Sampling interval (units of ``1/omega_y``).
+    n_lines, method
+        As in :func:`modulation`.
+    damping : float
+        Known amplitude decay rate (``>= 0``): divided out as in
+        :func:`modulation`, with the same :data:`MAX_DECAY` limit. Default 0
+        analyses the arrays as they are.
+    t0 : float
+        Time of the first sample (phases refer to it; the decay is divided
+        out from it).
+
+    Returns
+    -------
+    Modulation
+        With ``source="numerics"``.
+    """
+    x = check_finite_array("x", x)
+    y = check_finite_array("y", y)
+    if x.ndim != 1 or y.ndim != 1 or len(x) != len(y):
+        raise ValueError(
+            f"x and y must be one-dimensional arrays of one length; got shapes {x.shape} "
+            f"and {y.shape}"
+        )
+    dt = check_finite("dt", dt)
+    if not 0 < dt <= 1.0:
+        raise ValueError(f"dt must satisfy 0 < dt <= 1 (Nyquist); got {plain(dt)}")
+    damping = check_finite("damping", damping)
+    if damping < 0:
+        raise ValueError(f"damping must satisfy damping >= 0; got {plain(damping)}")
+    t0 = check_finite("t0", t0)
+    meta = {"t_max": t0 + (len(x) - 1) * dt, "damping": damping}
+    return _measure(
+        x, y, dt, n_lines=n_lines, method=method, damping=damping, t0=t0, meta=meta, stacklevel=3
+    )
+
+
+def _measure(x, y, dt, *, n_lines, method, damping, t0, meta, stacklevel) -> Modulation:
+    """The measurement behind :func:`modulation` and :func:`modulation_of`."""
+    n_lines = check_int("n_lines", n_lines, minimum=2)
+    if method not in ("naff", "fft"):
+        raise ValueError(f"method must be 'naff' or 'fft'; got {plain(method)}")
+    t_record = (len(x) - 1) * dt
     if len(x) < 64:
         raise ValueError(
-            f"the record is too short for a spectral analysis: t_max = {traj.t_max:g}; "
-            "use t_max of at least a few modulation periods (thousands of time units)"
+            f"the record is too short for a spectral analysis: {len(x)} samples at "
+            f"dt = {dt:g} (t_record = {t_record:g}); use at least 64 samples, and a "
+            "record of at least a few modulation periods (thousands of time units)"
         )
+    meta.update(method=method, dt_analysis=dt, t_record=t_record)
+    if damping > 0:
+        if damping * t_record > MAX_DECAY:
+            raise ValueError(
+                f"the record decays too much to measure its lines: damping * t_record = "
+                f"{damping:g} * {t_record:g} = {damping * t_record:.3g} exceeds MAX_DECAY = "
+                f"{MAX_DECAY:g} (the amplitude falls by {1 - math.exp(-damping * t_record):.0%}"
+                f" and the frequencies drift with it). A usable window is at most "
+                f"MAX_DECAY / damping = {MAX_DECAY / damping:.4g} time units long, e.g. "
+                f"traj.window(0, {MAX_DECAY / damping:.4g}); it must also hold a few "
+                "modulation periods, or use pendulum.experiment.analyse for decaying data"
+            )
+        undo = np.exp(damping * np.arange(len(x)) * dt)  # from the record's first sample
+        x, y = x * undo, y * undo
+        meta["amplitude_factor_mid"] = math.exp(-damping * (t0 + t_record / 2))
     scale = max(np.max(np.abs(x)), np.max(np.abs(y)))
-    meta = dict(traj.params, method=method, dt_analysis=dt, t_record=traj.t_max)
     if scale == 0:
         raise ValueError("the bob never moves (x0 = y0 = 0 and no velocity): nothing to analyse")
-    px = peaks(x, dt, n_lines, method) if np.max(np.abs(x)) > 1e-12 * scale else None
-    py = peaks(y, dt, n_lines, method) if np.max(np.abs(y)) > 1e-12 * scale else None
+    moves_x = np.ptp(x) > 1e-12 * scale
+    moves_y = np.ptp(y) > 1e-12 * scale
+    px = peaks(x, dt, n=n_lines, method=method) if moves_x else None
+    py = peaks(y, dt, n=n_lines, method=method) if moves_y else None
     meta.update(lines_x=px, lines_y=py)
     if px is None or py is None:  # planar motion along an axis
         return Modulation(
@@ -330,14 +482,25 @@ def modulation(
     ds = sy - sx
     meta.update(h_x=float(px.amplitude[0]), h_y=float(py.amplitude[0]))
     if abs(ds) < ZERO_DELTA_SIGMA:
-        return Modulation(sx, None, sy, None, ds, 0.0, 0.0, None, source="numerics", meta=meta)
+        return Modulation(
+            sigma_x=sx,
+            sigma_x_side=None,
+            sigma_y=sy,
+            sigma_y_side=None,
+            delta_sigma=ds,
+            zeta_x=0.0,
+            zeta_y=0.0,
+            period=None,
+            source="numerics",
+            meta=meta,
+        )
     period = math.pi / abs(ds)
-    if traj.t_max < 2 * period:
+    if t_record < 2 * period:
         warnings.warn(
-            f"the record (t_max = {traj.t_max:g}) holds fewer than two modulation periods "
+            f"the record (t_max = {t_record:g}) holds fewer than two modulation periods "
             f"(T ≈ {period:.4g}); side lines may be unresolved. Use t_max >= {6 * period:.4g}.",
             ModulationWarning,
-            stacklevel=2,
+            stacklevel=stacklevel,
         )
     spacing = 2 * abs(ds)
     kx = _side(px, 0, 2 * sy - sx, spacing)

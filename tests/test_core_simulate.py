@@ -161,7 +161,7 @@ def test_reduced_model_small_amplitude_frequency():
     """Planar x-oscillation of tiny amplitude runs at sqrt(1 - kappa)."""
     kappa = 0.04
     traj = simulate(kappa, 1e-4, 0.0, 2000.0)
-    lines = pendulum.peaks(traj.x, traj.dt, 1)
+    lines = pendulum.peaks(traj.x, traj.dt, n=1)
     assert lines.frequency[0] == pytest.approx(math.sqrt(1 - kappa), abs=1e-8)
 
 
@@ -174,7 +174,7 @@ def test_exact_model_at_kappa_zero_is_the_spherical_pendulum():
     theta0 = math.asin(a)
     period = 4 * ellipk(math.sin(theta0 / 2) ** 2)
     traj = simulate(0.0, a, 0.0, 40 * period, n=40001, model="exact")
-    lines = pendulum.peaks(traj.x, traj.dt, 1)
+    lines = pendulum.peaks(traj.x, traj.dt, n=1)
     assert lines.frequency[0] == pytest.approx(2 * math.pi / period, rel=1e-9)
 
 
@@ -213,7 +213,7 @@ def test_rod_linear_frequency_is_the_slow_root_of_the_characteristic_equation():
         traj = simulate(kappa, a, 0.0, 3000.0, model="rod", gamma=gamma)
         A, B = gamma * kappa, 1 + kappa + kappa * gamma
         slow = math.sqrt(-(-B + math.sqrt(B * B - 4 * A)) / (2 * A))
-        measured = pendulum.peaks(traj.x, traj.dt, 1).frequency[0]
+        measured = pendulum.peaks(traj.x, traj.dt, n=1).frequency[0]
         # Residual: the amplitude shift of the frequency, about a^2/4 = 2.5e-7.
         assert measured == pytest.approx(slow, abs=5e-7)
 
@@ -247,8 +247,8 @@ def test_rod_and_reduced_differ_at_second_order_in_kappa():
     for kappa in (0.005, 0.02):
         a = simulate(kappa, 1e-3, 0.0, 3000.0, model="rod", gamma=0.1)
         b = simulate(kappa, 1e-3, 0.0, 3000.0)
-        fa = pendulum.peaks(a.x, a.dt, 1).frequency[0]
-        fb = pendulum.peaks(b.x, b.dt, 1).frequency[0]
+        fa = pendulum.peaks(a.x, a.dt, n=1).frequency[0]
+        fb = pendulum.peaks(b.x, b.dt, n=1).frequency[0]
         diffs.append((fa - fb) / kappa**2)
     assert diffs[0] == pytest.approx(diffs[1], rel=0.05)
 
@@ -263,7 +263,7 @@ def test_rod_started_at_rest_rings_the_fast_mode():
     dev_rest = np.max(np.abs(rest.X - ratio * rest.x))
     assert dev_rest > 10 * dev_slow
     # ... at the fast frequency omega' of eq:two omegas (lambda_+).
-    fast = pendulum.peaks(rest.X - ratio * rest.x, rest.dt, 1).frequency[0]
+    fast = pendulum.peaks(rest.X - ratio * rest.x, rest.dt, n=1).frequency[0]
     assert fast == pytest.approx(math.sqrt((1 + kappa) / (gamma * kappa)), rel=0.05)
 
 

@@ -40,7 +40,7 @@ def test_naff_recovers_multitone_frequencies_to_1e9(freqs, amps):
     rng = np.random.default_rng(1)
     phases = rng.uniform(-math.pi, math.pi, len(freqs))
     _, x = _signal(freqs, amps, phases)
-    p = peaks(x, 0.5, len(freqs))
+    p = peaks(x, 0.5, n=len(freqs))
     order = np.argsort(-np.asarray(amps))
     assert np.allclose(p.frequency, np.asarray(freqs)[order], rtol=0, atol=1e-9)
     assert np.allclose(p.amplitude, np.asarray(amps)[order], rtol=1e-6)
@@ -51,11 +51,11 @@ def test_naff_recovers_multitone_frequencies_to_1e9(freqs, amps):
 def test_fft_fallback_is_coarser_but_close():
     freqs, amps = [0.994, 1.10], [0.1, 0.03]
     _, x = _signal(freqs, amps, [0.3, -1.0])
-    p = peaks(x, 0.5, 2, method="fft")
+    p = peaks(x, 0.5, n=2, method="fft")
     resolution = 2 * math.pi / (16000 * 0.5)
     assert np.allclose(p.frequency, freqs, atol=0.1 * resolution)
     assert np.allclose(p.amplitude, amps, rtol=0.05)  # documented: a few per cent
-    naff = peaks(x, 0.5, 2)
+    naff = peaks(x, 0.5, n=2)
     assert np.max(np.abs(naff.frequency - freqs)) < 1e-3 * np.max(np.abs(p.frequency - freqs))
 
 
@@ -150,8 +150,28 @@ def test_modulation_bad_input():
 
 
 def test_modulation_table_and_errors_compare_by_field():
-    a = Modulation(1.0, 1.1, 1.05, 0.95, 0.05, 0.2, 0.1, math.pi / 0.05, source="a")
-    b = Modulation(1.0, 1.1, 1.04, 0.96, 0.04, 0.25, None, math.pi / 0.04, source="b")
+    a = Modulation(
+        sigma_x=1.0,
+        sigma_x_side=1.1,
+        sigma_y=1.05,
+        sigma_y_side=0.95,
+        delta_sigma=0.05,
+        zeta_x=0.2,
+        zeta_y=0.1,
+        period=math.pi / 0.05,
+        source="a",
+    )
+    b = Modulation(
+        sigma_x=1.0,
+        sigma_x_side=1.1,
+        sigma_y=1.04,
+        sigma_y_side=0.96,
+        delta_sigma=0.04,
+        zeta_x=0.25,
+        zeta_y=None,
+        period=math.pi / 0.04,
+        source="b",
+    )
     err = a.relative_error(b)
     assert err["delta_sigma"] == pytest.approx(0.25)
     assert err["zeta_y"] is None

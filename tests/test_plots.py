@@ -151,7 +151,17 @@ def test_spectrum_labels_measured_lines(run, measured):
 
 
 def test_spectrum_marks_theory(run, measured):
-    theory = Modulation(0.98, 1.0, 0.99, 0.97, 0.01, -0.3, 0.4, 314.0, source="multiscale")
+    theory = Modulation(
+        sigma_x=0.98,
+        sigma_x_side=1.0,
+        sigma_y=0.99,
+        sigma_y_side=0.97,
+        delta_sigma=0.01,
+        zeta_x=-0.3,
+        zeta_y=0.4,
+        period=314.0,
+        source="multiscale",
+    )
     fig, ax = plots.spectrum(run, theory=theory, window=None)
     ticks = [ln for ln in ax.get_lines() if len(ln.get_xdata()) == 2]
     assert sorted(ln.get_xdata()[0] for ln in ticks) == sorted([0.98, 1.0, 0.99, 0.97])
@@ -213,7 +223,17 @@ def _table():
 
     def rec(src, scale):
         return tuple(
-            Modulation(1 - v, 1 + v, 1.0, 1 - 2 * v, scale * v, -scale * v, v, np.pi / v, src)
+            Modulation(
+                sigma_x=1 - v,
+                sigma_x_side=1 + v,
+                sigma_y=1.0,
+                sigma_y_side=1 - 2 * v,
+                delta_sigma=scale * v,
+                zeta_x=-scale * v,
+                zeta_y=v,
+                period=np.pi / v,
+                source=src,
+            )
             for v in k
         )
 
