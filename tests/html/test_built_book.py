@@ -12,8 +12,8 @@ that the book works with no network. Per page they check that
 - every ``<img>`` loads (``naturalWidth > 0``);
 - every internal link points at a built file and every ``#anchor`` exists there.
 
-Each page is also screenshotted whole, in tiles of 1600 px height, at 1280 px and at
-390 px (a phone) wide: ``_build/screenshots/<width>/<page>-NN.png``. At 390 px no
+Each page is also screenshotted whole, scrolled in viewport tiles 1600 px high, at 1280 px
+and at 390 px (a phone) wide: ``_build/screenshots/<width>/<page>-NN.png``. At 390 px no
 element may push the page wider than the screen (wide tables and equations scroll in
 their own box). Look at the tiles: a check cannot tell whether a page teaches.
 
@@ -26,7 +26,6 @@ from __future__ import annotations
 import functools
 import hashlib
 import http.server
-import math
 import os
 import re
 import shutil
@@ -123,7 +122,8 @@ class PageReport:
     links: list[str] = field(default_factory=list)
     #: Per screenshot width: the page's height and the tiles saved.
     heights: dict = field(default_factory=dict)
-    tiles: dict = field(default_factory=dict)
+    tiles: dict = field(default_factory=dict)  # width -> [(scroll offset, path), ...]
+    sticky: dict = field(default_factory=dict)  # width -> height of a sticky header
     #: Elements that make the page wider than a 390 px screen.
     phone_overflow: list[str] = field(default_factory=list)
 
@@ -253,19 +253,53 @@ def _shot_name(page_path: str) -> str:
 
 
 def _tiles(page, page_path: str, width: int, report: PageReport) -> None:
-    """Screenshot the whole page in tiles of TILE_HEIGHT px, top to bottom."""
+    """Screenshot the whole page, top to bottom, in viewport tiles of TILE_HEIGHT px.
+
+    The page is scrolled tile by tile (a full-page capture shifted the layout and
+    left animations blank). A sticky header covers the top of every tile after the
+    first, so consecutive tiles overlap by its height: every line is seen once whole.
+    """
     folder = SCREENSHOTS / str(width)
     folder.mkdir(parents=True, exist_ok=True)
     height = int(page.evaluate("() => document.documentElement.scrollHeight"))
-    report.heights[width] = height
+    sticky = int(page.evaluate(_STICKY_TOP))
+    step = TILE_HEIGHT - sticky
+    last = max(0, height - TILE_HEIGHT)
+    tops = list(range(0, last, step)) + [last]
     saved = []
-    for k in range(max(1, math.ceil(height / TILE_HEIGHT))):
-        top = k * TILE_HEIGHT
-        clip = {"x": 0, "y": top, "width": width, "height": min(TILE_HEIGHT, height - top)}
+    for k, top in enumerate(tops):
+        page.evaluate(f"() => window.scrollTo(0, {top})")
+        page.wait_for_timeout(120)
+        scrolled = int(page.evaluate("() => Math.round(window.scrollY)"))
+        assert abs(scrolled - top) <= 2, f"{page_path}: scrolled to {scrolled}, not {top}"
         path = folder / f"{_shot_name(page_path)}-{k + 1:02d}.png"
-        page.screenshot(path=str(path), full_page=True, clip=clip)
+        page.screenshot(path=str(path))
         saved.append(path)
-    report.tiles[width] = saved
+    page.evaluate("() => window.scrollTo(0, 0)")
+    report.heights[width] = height
+    report.tiles[width] = list(zip(tops, saved, strict=True))
+    report.sticky[width] = sticky
+
+
+# Height of a header bar that stays at the top of the screen when the page scrolls.
+_STICKY_TOP = """
+() => {
+  const probe = Math.min(800, document.documentElement.scrollHeight - innerHeight);
+  if (probe <= 0) return 0;
+  window.scrollTo(0, probe);
+  let bottom = 0;
+  for (const el of document.querySelectorAll("body *")) {
+    const s = getComputedStyle(el);
+    if (s.position !== "sticky" && s.position !== "fixed") continue;
+    const r = el.getBoundingClientRect();
+    if (r.top <= 1 && r.bottom > 0 && r.width > innerWidth / 2 && r.height < innerHeight / 3) {
+      bottom = Math.max(bottom, r.bottom);
+    }
+  }
+  window.scrollTo(0, 0);
+  return Math.ceil(bottom);
+}
+"""
 
 
 # Waits for MathJax, fonts and images (loaded eagerly) on a page.
@@ -446,9 +480,12 @@ def test_screenshots_cover_the_whole_page(visit, page_path):
     for width in WIDTHS:
         height = report.heights.get(width)
         tiles = report.tiles.get(width, [])
-        assert height, f"no page height measured at {width} px"
-        assert len(tiles) == max(1, math.ceil(height / TILE_HEIGHT)), (
-            f"{len(tiles)} tiles for a {height} px page at {width} px"
-        )
-        missing = [t.name for t in tiles if not t.is_file() or t.stat().st_size == 0]
+        assert height and tiles, f"no screenshots at {width} px"
+        tops = [top for top, _ in tiles]
+        assert tops[0] == 0, tops
+        hidden = report.sticky[width]
+        gaps = [b for a, b in zip(tops, tops[1:], strict=False) if b - a > TILE_HEIGHT - hidden]
+        assert not gaps, f"tiles at {width} px leave lines unseen before offsets {gaps}"
+        assert tops[-1] + TILE_HEIGHT >= height, f"the last {height - tops[-1]} px not shot"
+        missing = [p.name for _, p in tiles if not p.is_file() or p.stat().st_size == 0]
         assert not missing, f"screenshot tiles not written: {missing}"
