@@ -27,6 +27,8 @@ parts:
         sections:
           - file: book/exercises/07_your_apparatus
       - file: book/08_your_pendulum
+        sections:
+          - file: book/exercises/08_your_record
   - caption: Interactive
     chapters:
       - file: book/explore

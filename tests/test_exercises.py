@@ -46,11 +46,13 @@ def test_catalog_covers_the_course():
         assert set(row) >= {"id", "chapter", "level", "kind", "title"}
         assert row["level"] in LEVELS and row["kind"] in exercises.KINDS
         assert "(" not in row["title"], "titles without parentheses (they nest in the book)"
-    for chapter in range(1, 8):
+    for chapter in range(1, 9):
         levels = {r["level"] for r in CATALOG if r["chapter"] == chapter}
         assert levels == set(LEVELS), (chapter, levels)
         numbers = [int(r["id"].split(".")[1]) for r in CATALOG if r["chapter"] == chapter]
-        assert numbers == list(range(1, len(numbers) + 1)), (chapter, numbers)
+        # chapter 8's notebook continues after the chapter's own three exercises (8.1-8.3)
+        first = 4 if chapter == 8 else 1
+        assert numbers == list(range(first, first + len(numbers))), (chapter, numbers)
     assert sum(r["kind"] == "code" for r in CATALOG) >= 5
 
 

@@ -27,6 +27,7 @@ CH = {
     5: "book/05_multiscale",
     6: "book/06_parameter_studies",
     7: "book/07_beyond",
+    8: "book/08_your_pendulum",
 }
 NB = {
     1: "book/exercises/01_lissajous_and_energy",
@@ -36,6 +37,7 @@ NB = {
     5: "book/exercises/05_modulation_period",
     6: "book/exercises/06_sweeps",
     7: "book/exercises/07_your_apparatus",
+    8: "book/exercises/08_your_record",
 }
 
 # Numbers that need a simulation or a root search; tests/test_exercises.py recomputes each.
@@ -1916,4 +1918,89 @@ def _ch7():
     ]
 
 
-EXERCISES = [*_ch1(), *_ch2(), *_ch3(), *_ch4(), *_ch5(), *_ch6(), *_ch7()]
+# =================================================================== chapter 8
+def _ch8():
+    T_s = 135.1 * math.sqrt(1.00 / G)
+    omega = math.sqrt(G / 1.00)
+    half = math.log(2) / (3e-4 * omega)
+    return [
+        _ex(
+            "8.4",
+            8,
+            HS,
+            NUM,
+            "Seconds",
+            "section 1 of this notebook and chapter 7, 'For IYPT students'",
+            Numeric(
+                T_s,
+                0.005,
+                "one number: T in seconds",
+                mistakes=[
+                    (
+                        135.1 * omega,
+                        "the unit of time is 1/ω_y = √(l/g): divide by ω_y, do not multiply.",
+                    ),
+                    (135.1 / G, "ω_y = √(g/l), not g/l."),
+                ],
+            ),  # fmt: skip
+            NB[8],
+            minutes=5,
+            solution=T_s,
+            catches="multiplying by ω_y; g/l for √(g/l)",
+            mistakes=((135.1 * omega, "divide"),),
+        ),  # fmt: skip
+        _ex(
+            "8.5",
+            8,
+            FY,
+            NUM,
+            "The damping's half-life",
+            "section 2 of this notebook and chapter 8, 'The analysis'",
+            Numeric(
+                half,
+                0.005,
+                "one number: a time in seconds",
+                mistakes=[
+                    (1 / (3e-4 * omega), "this is the 1/e time; for a half, multiply by ln 2."),
+                    (math.log(2) / 3e-4, "this is in units of 1/ω_y; divide by ω_y for seconds."),
+                ],
+            ),  # fmt: skip
+            NB[8],
+            minutes=10,
+            solution=half,
+            catches="the 1/e time for the half-life; dimensionless time",
+            mistakes=((1 / (3e-4 * omega), "1/e"),),
+        ),  # fmt: skip
+        _ex(
+            "8.6",
+            8,
+            AU,
+            MC,
+            "A period that drifts",
+            "section 3 of this notebook and chapter 5's formula for Δσ",
+            Choice(
+                {
+                    "A": "The damping: both amplitudes decay, so a² − b² (negative here) "
+                    "shrinks towards zero, Δσ grows towards κ/2 and T = π/Δσ shortens.",
+                    "B": "Tracking noise, which is larger in the later frames.",
+                    "C": "The camera's tilt, which mixes x and y more as the swing decays.",
+                    "D": "The frame rate, which cannot resolve the slower late swings.",
+                },
+                "A",
+                {
+                    "B": "the noise is the same in every frame; it blurs the lines, it does "
+                    "not shift them one way.",
+                    "C": "a tilt mixes the axes; it does not move the frequencies, and so not T.",
+                    "D": "30 frames per second resolve a 2 s swing easily at any amplitude.",
+                },
+            ),  # fmt: skip
+            NB[8],
+            minutes=15,
+            solution="A",
+            catches="noise, tilt or sampling blamed for an amplitude effect",
+            mistakes=(("C", "tilt"),),
+        ),  # fmt: skip
+    ]
+
+
+EXERCISES = [*_ch1(), *_ch2(), *_ch3(), *_ch4(), *_ch5(), *_ch6(), *_ch7(), *_ch8()]
