@@ -45,8 +45,8 @@ __all__ = [
     "envelope_period",
 ]
 
-#: The release points of the paper's figures (κ, x0, y0): Figs. 1-3, 4(a-c),
-#: 4(d-f) and the κ sweep of Fig. 5 at its smallest κ.
+#: The release points of the paper's figures (κ, x0, y0): the κ sweep of Fig. 5 at
+#: its smallest κ, Fig. 4(a-c), Fig. 4(d-f) and Figs. 2-3.
 PAPER_RELEASES = ((0.01, 0.03, 0.06), (0.01, 0.04, 0.08), (0.01, 0.06, 0.12), (0.01, 0.1, 0.2))
 
 
