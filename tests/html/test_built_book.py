@@ -154,7 +154,11 @@ async () => {
       containers: document.querySelectorAll("mjx-container").length,
       errors: [...document.querySelectorAll("mjx-merror, [data-mjx-error]")]
         .map((n) => n.getAttribute("data-mjx-error") || n.textContent.slice(0, 80)),
-      raw: ["$$", "\\\\begin{", "\\\\[", "\\\\("].filter((s) => text.includes(s)),
+      raw: ["$$", "\\\\begin{", "\\\\[", "\\\\("].filter((s) => text.includes(s)).concat(
+        // $x$ left as text (e.g. in a Markdown output, which gets no dollarmath), \\omega...
+        (text.match(/\\$[^$\\s][^$\\n]{0,80}\\$/g) || []).slice(0, 5),
+        (text.match(/\\\\(?:omega|sigma|kappa|zeta|Delta|alpha|frac|sqrt|mathrm)\\b/g) || [])
+          .slice(0, 5)),
     },
     images: imgs.map((img) => ({
       src: img.currentSrc || img.src, width: img.naturalWidth, complete: img.complete,
