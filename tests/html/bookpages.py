@@ -48,6 +48,7 @@ class TocPage:
 
     docname: str  # "book/01_phenomenon"
     part: str | None  # the part's caption, None for the root page
+    depth: int = 0  # 0: a chapter of its part, 1: a section of a chapter, ...
 
     @property
     def html(self) -> str:
@@ -79,11 +80,11 @@ def toc_pages() -> tuple[TocPage, ...]:
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text(encoding="utf-8"))
     pages = [TocPage(toc["root"], None)]
 
-    def walk(entries, part):
+    def walk(entries, part, depth=0):
         for e in entries or []:
             if "file" in e:
-                pages.append(TocPage(e["file"], part))
-            walk(e.get("sections"), part)
+                pages.append(TocPage(e["file"], part, depth))
+            walk(e.get("sections"), part, depth + 1)
 
     for part in toc.get("parts", []):
         walk(part.get("chapters"), part.get("caption"))
@@ -92,8 +93,8 @@ def toc_pages() -> tuple[TocPage, ...]:
 
 
 def course_chapters() -> tuple[TocPage, ...]:
-    """The numbered chapters: the toc part whose caption is "The course"."""
-    return tuple(p for p in toc_pages() if p.part == "The course")
+    """The numbered chapters: the top-level entries of the part captioned "The course"."""
+    return tuple(p for p in toc_pages() if p.part == "The course" and p.depth == 0)
 
 
 @functools.cache
