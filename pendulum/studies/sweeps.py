@@ -28,7 +28,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..params import check_finite
-from ..progress import track
 from ..records import MODULATION_FIELDS, Modulation, Trajectory
 from ..simulation import simulate, simulate_many
 from ..spectral import ModulationWarning, modulation
@@ -229,6 +228,10 @@ def _simulate_and_measure(kappa, x0, y0, t_need, model, backend, workers, progre
 
 def _bar(items, enabled: bool, desc: str):
     """``items``, counted by the package's progress bar (:mod:`pendulum.progress`)."""
+    if not enabled:
+        return items
+    from ..progress import track
+
     return track(items, enabled=enabled, desc=desc, unit="point")
 
 
