@@ -6,6 +6,7 @@ converted to seconds and metres (or pixels) here, in the test, and then spoiled 
 way a camera spoils them (offset, tilt, uneven frames, noise, damping).
 """
 
+import functools
 import math
 import warnings
 
@@ -14,7 +15,12 @@ import pytest
 
 import pendulum
 from pendulum import slowflow
-from pendulum.experiment import Measurement, analyse, load_csv, synthetic_measurement
+from pendulum.experiment import Measurement, load_csv, synthetic_measurement
+from pendulum.experiment import analyse as _analyse
+
+# The lines and fields, without the sub-window error bars (tests/test_lab_recovery.py
+# checks those): a quarter of the cost.
+analyse = functools.partial(_analyse, windows=0)
 
 KAPPA, X0, Y0 = 0.05, 0.05, 0.1  # T ≈ 133 (dimensionless): 7.5 periods in t = 1000
 T_MAX = 1000.0
