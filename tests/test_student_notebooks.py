@@ -6,8 +6,8 @@ tagged ``solution``) and their executed outputs (for ``pytest --nbval``).
 ``scripts/make_student_notebooks.py`` writes the student copies. Here we check,
 independently of the script's own parsing, that no solution code is left in
 them, that every stub raises ``NotImplementedError`` and that nothing else
-fails when a student copy is run as it is, that the instructor notebooks
-run without an error, that the install cell uses the repository URL of
+fails when a student copy is run as it is (the instructor notebooks run under
+nbval, ``make test-exercises``), that the install cell uses the repository URL of
 ``_config.yml``, and that the committed copies in ``book/exercises/student/``
 (which the launch buttons open) are those the script makes now.
 """
@@ -98,13 +98,12 @@ def student_dir(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def executed(student_dir):
-    """Every instructor and student notebook executed, two kernels at a time.
+    """Every student notebook executed (errors allowed and recorded), two kernels at a time.
 
-    Keys ``("instructor", name)`` (errors not allowed: execution raises) and
-    ``("student", name)`` (errors allowed and recorded in the outputs).
+    Keys ``("student", name)``. The instructor notebooks are executed by nbval
+    (``make test-exercises``), which also compares their outputs.
     """
-    jobs = {("instructor", n): (str(EXERCISES / n), False) for n in NAMES}
-    jobs.update({("student", n): (str(student_dir / n), True) for n in NAMES})
+    jobs = {("student", n): (str(student_dir / n), True) for n in NAMES}
     # "spawn": no fork of a process that holds threads (heyoka, matplotlib).
     ctx = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=2, mp_context=ctx) as pool:
@@ -163,17 +162,6 @@ def test_committed_outputs_are_complete_and_clean(name):
         )
         assert not re.search(r"0x[0-9a-f]{6,}", text), "memory address in an output"
         assert "execution" not in c.metadata, "timing metadata changes every run"
-
-
-@pytest.mark.slow  # runs every notebook in a fresh kernel (two at a time)
-@pytest.mark.parametrize("name", NAMES)
-def test_instructor_notebook_runs_clean(executed, name):
-    result = executed[("instructor", name)]
-    if isinstance(result, Exception):
-        pytest.fail(f"{name} failed to run: {result}")
-    for cell in result.cells:
-        if cell.cell_type == "code":
-            assert all(o.output_type != "error" for o in cell.outputs)
 
 
 # ------------------------------------------------------------ the student copies
