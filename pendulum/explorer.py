@@ -38,7 +38,7 @@ from . import spectral as _spectral
 from .params import Params, check_finite, check_positive
 from .records import Modulation, Trajectory
 from .simulation import DEFAULT_GAMMA, simulate
-from .spectral import modulation, peaks
+from .spectral import Spectrum, modulation, peaks, spectrum
 from .studies.policy import record_length, reference_period
 from .theory import NoPhysicalRoot
 from .theory import get as get_theory
@@ -147,6 +147,8 @@ class ExplorerResult:
         :func:`pendulum.modulation` of the trajectory.
     predictions : dict of str to Prediction
         ``"slowflow"`` and ``"multiscale"``, each with its record or status.
+    spectra : dict of str to Spectrum
+        :func:`pendulum.spectrum` of ``x`` and of ``y`` (for the figure).
     overlay : tuple of ndarray or None
         The paper's ``x(t), y(t)`` on the trajectory's times (when asked for
         and available).
@@ -168,6 +170,7 @@ class ExplorerResult:
     trajectory: Trajectory | None = None
     numerics: Modulation | None = None
     predictions: dict[str, Prediction] = field(default_factory=dict)
+    spectra: dict[str, Spectrum] = field(default_factory=dict)
     overlay: tuple[np.ndarray, np.ndarray] | None = None
     t_span: float | None = None
     t_reference: float | None = None
@@ -339,6 +342,7 @@ def compute(
             res.numerics = _measure(traj, damping, res)
         res.notes.extend(str(w.message) for w in caught)
         res.timings["modulation"] = time.perf_counter() - t0
+        res.spectra = {c: spectrum(traj, c) for c in ("x", "y")}
         if overlays:
             res.overlay = _overlay(kappa, x0, y0, traj.t)
         if damping:

@@ -55,7 +55,6 @@ from .explorer import (
 from .labels import COMPONENT_COLORS, FIELD_SYMBOLS, SOURCE_COLORS, SOURCE_LABELS
 from .params import Params
 from .simulation import DEFAULT_GAMMA
-from .spectral import spectrum
 
 try:
     import ipywidgets as _w
@@ -709,7 +708,7 @@ class Explorer:
         L["y_title"].set_text(f"y(t)   {legend}")
 
         # Spectrum, zoomed on the lines.
-        sx, sy = spectrum(tr, "x"), spectrum(tr, "y")
+        sx, sy = res.spectra["x"], res.spectra["y"]
         marks = [getattr(num, k) for k in L["marks"]] if num else []
         marks = [m for m in marks if m is not None]
         ds = abs(num.delta_sigma) if num and num.delta_sigma else 0.0
