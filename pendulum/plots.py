@@ -239,7 +239,7 @@ def _label(traj: Trajectory) -> str:
 
 # ----------------------------------------------------------------- apparatus
 @_styled
-def apparatus(axes=None, x: float = 0.35, y: float = 0.5, X: float = 0.12):
+def apparatus(axes=None, x: float = 0.35, y: float = 0.5, X: float = 0.3):
     """A schematic of the apparatus and its coordinates (``fig:coordinates``).
 
     Left: side view along the rod. Right: top view, with the rod's end
@@ -278,11 +278,14 @@ def apparatus(axes=None, x: float = 0.35, y: float = 0.5, X: float = 0.12):
     ax.fill_between([-0.5, 0.5], -1.6, -1.45, color="0.8", lw=0)
     yy = np.linspace(0, 1, 50)
     ax.plot(X * yy**2 * (1.5 - 0.5 * yy), -1.45 + 1.45 * yy, color=PALETTE["blue"], lw=5)
+    ax.plot([0, 0], [-1.45, 0], color="0.6", lw=0.8, ls=":")  # the rod at rest
     ax.plot([0], [0], "+", color=k, ms=10)
     ax.annotate("$O$", (-0.18, 0.04), fontsize=11)
     ax.plot([X], [0], "s", color=PALETTE["blue"], ms=5)
-    ax.annotate("", (X, -0.25), (0, -0.25), arrowprops=dict(arrowstyle="->", color=k, lw=1))
-    ax.annotate("$X$", (X / 2 - 0.05, -0.45), fontsize=11)
+    # the deflection X, measured above the rod's end, clear of the rod
+    ax.plot([0, 0], [0.04, 0.22], color="0.6", lw=0.8, ls=":")
+    ax.annotate("", (X, 0.16), (0, 0.16), arrowprops=dict(arrowstyle="->", color=k, lw=1))
+    ax.annotate("$X$", (X / 2 - 0.05, 0.22), fontsize=11)
     ax.plot([X, X + x], [0, y], color=k, lw=0.8, ls="--")
     ax.plot([X + x], [y], "o", color=PALETTE["orange"], ms=14, mec=k)
     ax.annotate(
