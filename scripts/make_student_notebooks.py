@@ -67,8 +67,9 @@ HEADING = re.compile(r"^#+[ \t]+Exercise[ \t]+(?P<label>\d+(?:\.\d+)*)", re.MULT
 MARKER_TEXT = ("# --- solution", "# --- end solution")
 NOTE = (
     "> **Student copy.** Made by `scripts/make_student_notebooks.py` from the instructor "
-    "notebook. Replace each `raise NotImplementedError(...)` by your code, run the cell, "
-    "then run the *graded check* below it."
+    "notebook. Replace each `raise NotImplementedError(...)` (or `...`) by your code, run "
+    "the cell, then run the check below it: `exercises.check` prints a ✓ line for a right "
+    "answer and otherwise says what looks wrong."
 )
 ANSWER = "*Your answer:* …"
 
@@ -211,7 +212,9 @@ def make_student_notebook(nb, name: str = "notebook", repository: tuple[str, str
         cell.execution_count = None
         cell.metadata.pop("execution", None)
     at = 1 if nb.cells else 0
-    nb.cells[at:at] = [nbformat.v4.new_markdown_cell(NOTE), install_cell(url, branch)]
+    note, install = nbformat.v4.new_markdown_cell(NOTE), install_cell(url, branch)
+    note.id, install.id = "student-copy-note", "install-package"  # fixed: stable diffs
+    nb.cells[at:at] = [note, install]
     return nb, removed, n_stubs
 
 
