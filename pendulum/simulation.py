@@ -82,6 +82,10 @@ MAX_ESTIMATED_SECONDS = 600.0
 MAX_ENERGY_DRIFT = 1e-6
 
 _BACKENDS = ("auto", "heyoka", "scipy")
+#: Models whose height is the exact sphere, singular at x**2 + y**2 = 1; scipy
+#: stops when 1 - x**2 - y**2 falls below _SINGULAR_W.
+_SPHERICAL = ("exact", "sphere")
+_SINGULAR_W = 1e-6
 _ROD_STARTS = ("slow", "rest")
 #: Measured cost on an idle 2-core machine: seconds per unit of time (2-D
 #: models) and per period of the fast rod mode (3-DOF models).
@@ -128,10 +132,16 @@ class _Run:
     y0: float
     vx0: float
     vy0: float
-    grid: np.ndarray
+    t_max: float
+    n: int
     state0: list
     backend: str
     tol: float
+
+    @property
+    def grid(self) -> np.ndarray:
+        """The ``n`` sample times on ``[0, t_max]`` (built on demand: a run pickles small)."""
+        return np.linspace(0.0, self.t_max, self.n)
 
     @property
     def damped(self) -> bool:
@@ -276,7 +286,8 @@ def _prepare(
         y0=y0,
         vx0=vx0,
         vy0=vy0,
-        grid=np.linspace(0.0, t_max, n),
+        t_max=t_max,
+        n=n,
         state0=state0,
         backend=backend,
         tol=tol,
@@ -342,11 +353,11 @@ def _run_heyoka(ta, run: _Run, stop: threading.Event | None = None):
         raise _Interrupted
     if outcome != _hy.taylor_outcome.time_limit:
         raise IntegrationError(
-            f"heyoka stopped at t = {ta.time:.6g} of {run.grid[-1]:.6g} with outcome {outcome}; "
+            f"heyoka stopped at t = {ta.time:.6g} of {run.t_max:.6g} with outcome {outcome}; "
             "the initial condition may leave the model's domain"
         )
     out = np.array(out, copy=True)
-    if out.shape[0] != len(run.grid) or not np.all(np.isfinite(out)):
+    if out.shape[0] != run.n or not np.all(np.isfinite(out)):
         raise IntegrationError("heyoka returned a truncated or non-finite trajectory")
     return out
 
@@ -362,22 +373,39 @@ def _scipy(run: _Run):
     from scipy.integrate import solve_ivp
 
     rtol = max(run.tol, 1e-13)
+    grid = run.grid
+    events = None
+    if run.name in _SPHERICAL:
+        # Stop at the singular chart r = 1 instead of creeping towards it with
+        # ever smaller steps (that took tens of seconds before failing).
+        def singular(t, s):
+            return 1.0 - s[0] * s[0] - s[1] * s[1] - _SINGULAR_W
+
+        singular.terminal = True
+        events = singular
     try:
         sol = solve_ivp(
             float_rhs(run.model, run.kappa, run.gamma, run.damping),
-            (0.0, float(run.grid[-1])),
+            (0.0, float(grid[-1])),
             np.asarray(run.state0, dtype=float),
             method="DOP853",
-            t_eval=run.grid,
+            t_eval=grid,
             rtol=rtol,
             atol=SCIPY_ATOL,
+            events=events,
         )
     except (ZeroDivisionError, ValueError, OverflowError) as exc:  # math domain errors
         raise IntegrationError(
             f"solve_ivp failed ({type(exc).__name__}: {exc}); "
             "the trajectory left the model's domain"
         ) from None
-    if sol.status != 0 or sol.y.shape[1] != len(run.grid):
+    if sol.status == 1 and events is not None:
+        raise IntegrationError(
+            f"the bob reached x**2 + y**2 = 1 - {_SINGULAR_W:g} at t = {sol.t_events[0][0]:.6g}, "
+            f"where the {run.name} model's coordinates are singular: the trajectory left the "
+            "model's domain. Use smaller release amplitudes or velocities."
+        )
+    if sol.status != 0 or sol.y.shape[1] != len(grid):
         raise IntegrationError(
             f"solve_ivp stopped early (status {sol.status}): {sol.message}; "
             "the initial condition may leave the model's domain"
@@ -606,9 +634,20 @@ def _sweep_scipy(runs: list[_Run], workers: int, bar) -> list[Trajectory]:
             bar.update(1)
         return results
     # Workers ignore SIGINT: Ctrl-C reaches the parent, which terminates them.
-    pool = multiprocessing.Pool(min(workers, len(runs)), initializer=_ignore_sigint)
+    # At most ``window`` runs are queued at a time (each pickles to a few
+    # hundred bytes), so the pool's task pipe never fills and terminate()
+    # cannot block on it.
+    procs = min(workers, len(runs))
+    window = 2 * procs
+    pool = multiprocessing.Pool(procs, initializer=_ignore_sigint)
     try:
-        for i, traj, exc in pool.imap(_integrate_indexed, list(enumerate(runs))):
+        pending = {}
+        queued = 0
+        for i in range(len(runs)):
+            while queued < len(runs) and queued < i + window:
+                pending[queued] = pool.apply_async(_integrate_indexed, ((queued, runs[queued]),))
+                queued += 1
+            _, traj, exc = pending.pop(i).get()
             if exc is not None:
                 raise _failed_point(i, runs[i], exc) from exc
             results[i] = traj

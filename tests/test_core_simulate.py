@@ -10,6 +10,9 @@ import pendulum
 from pendulum import simulate, simulate_many
 from pendulum.simulation import IntegrationError
 
+#: Every test here integrates: run again on the scipy fallback (make test-no-heyoka).
+pytestmark = pytest.mark.simulates
+
 # ---------------------------------------------------------------- energy
 
 

@@ -9,6 +9,9 @@ import pendulum
 from pendulum import Modulation, Trajectory, modulation, peaks, spectrum
 from pendulum.spectral import ModulationWarning
 
+#: Every test here integrates: run again on the scipy fallback (make test-no-heyoka).
+pytestmark = pytest.mark.simulates
+
 
 def _signal(freqs, amps, phases, dt=0.5, n=16000):
     t = np.arange(n) * dt

@@ -18,6 +18,9 @@ from pendulum import lagrangian as L
 from pendulum import peaks, simulate
 from pendulum.models import get_model
 
+#: Every test here integrates: run again on the scipy fallback (make test-no-heyoka).
+pytestmark = pytest.mark.simulates
+
 BACKENDS = pendulum.available_backends()
 
 
