@@ -83,7 +83,9 @@ import subprocess
 import sys
 
 if importlib.util.find_spec("pendulum") is None:
-    subprocess.check_call([sys.executable, "-m", "pip", "install", "--quiet", {spec!r}])"""
+    package = {spec}
+    subprocess.check_call([sys.executable, "-m", "pip", "install", "--quiet", package])"""
+LINE_LENGTH = 100  # the project's ruff line length: the copies pass `ruff format --check`
 
 
 def repository_url(config: Path | str = DEFAULT_CONFIG) -> tuple[str, str]:
@@ -101,7 +103,7 @@ def repository_url(config: Path | str = DEFAULT_CONFIG) -> tuple[str, str]:
 def install_cell(url: str, branch: str = "main"):
     """The first code cell of a student copy: pip-installs the package when missing."""
     spec = f"pendulum @ git+{url}@{branch}"
-    cell = nbformat.v4.new_code_cell(INSTALL.format(spec=spec))
+    cell = nbformat.v4.new_code_cell(INSTALL.format(spec=json.dumps(spec)))
     cell.metadata["tags"] = ["install"]
     return cell
 
@@ -116,9 +118,20 @@ def _message(label: str | None, hint: str | None) -> str:
     return f"{head}: {text}"
 
 
+def _literal(text: str) -> str:
+    """A string literal as ruff format writes it: double quotes unless the text has some."""
+    if '"' in text and "'" not in text:
+        return "'" + text.replace("\\", "\\\\") + "'"
+    return json.dumps(text, ensure_ascii=False)
+
+
 def _stub(indent: str, label: str | None, hint: str | None) -> str:
-    text = json.dumps(_message(label, hint), ensure_ascii=False)  # a double-quoted literal
-    return f"{indent}raise NotImplementedError({text})"
+    """``raise NotImplementedError("Exercise 4.2: hint")``, wrapped as ruff format would."""
+    text = _literal(_message(label, hint))
+    line = f"{indent}raise NotImplementedError({text})"
+    if len(line) <= LINE_LENGTH:
+        return line
+    return f"{indent}raise NotImplementedError(\n{indent}    {text}\n{indent})"
 
 
 def strip_markers(source: str, label: str | None, where: str = "cell") -> tuple[str, list[str]]:

@@ -194,8 +194,9 @@ def test_every_exercise_is_a_stub_and_outputs_are_cleared(student_dir, name):
     student = nbformat.read(student_dir / name, as_version=4)
     stubs = [c for c in student.cells if "exercise" in c.metadata.get("tags", [])]
     assert len(stubs) == _n_blocks(instructor)
+    stub = re.compile(r"""raise NotImplementedError\(\s*(["'])Exercise [\d.]+: .+\1\s*\)""")
     for c in stubs:
-        assert re.search(r'raise NotImplementedError\("Exercise [\d.]+: .+"\)', c.source)
+        assert stub.search(c.source), c.source
     for c in student.cells:
         if c.cell_type == "code":
             assert c.outputs == [] and c.execution_count is None
