@@ -1,0 +1,185 @@
+"""The second-order resonant slow flow: the modulation period one order further.
+
+The first-order slow flow (:mod:`pendulum.theory.slowflow`) averages the
+quartic Lagrangian; its error in the modulation period grows like the
+amplitude squared. This module evaluates the Lie-series normal form of
+:mod:`pendulum.theory.slowflow_order2_derivation`, which keeps the sextic
+Hamiltonian terms, the second-order bracket ``(1/2){H1 + K1, W1}`` and the
+near-identity transformation of the release point, with the detuning and the
+``kappa`` dependence of every coefficient exact (``c = sqrt(1 - kappa)``).
+
+With ``P = |a|^2``, ``Q = |b|^2`` (complex normal coordinates, ``x = sqrt(2 c)
+Re a`` to leading order) the slow Hamiltonian is
+``K = F(P, Q) + 2 g(P, Q) P Q cos chi``; ``N = P + Q`` and ``K`` are
+conserved, and on the release's level ``K = E``
+
+    (dP/dt)^2 = R(P) = 16 g^2 P^2 Q^2 - 4 (E - F)^2,
+    T = 2 int_{P_a}^{P_b} dP / sqrt(R(P)),
+
+``P_a < P_0 < P_b`` the roots of ``R`` that bracket the slow variables of
+the release. ``T`` is evaluated by quadrature (``P = P_a + (P_b - P_a)
+sin^2 theta`` removes the end singularities). SymPy is imported (and the
+derivation run, about a second) on the first call.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from functools import cache
+
+import numpy as np
+
+from ..records import Modulation
+from . import slowflow as _sf
+from .inputs import plain
+
+__all__ = ["MODELS", "slow_release", "hamiltonian", "rhs", "period", "predict", "validity"]
+
+MODELS = _sf.MODELS
+
+
+@cache
+def _compiled(model):
+    import sympy as sp
+
+    from . import slowflow_order2_derivation as d
+
+    if model not in d.MODELS:
+        raise ValueError(f"model must be one of {', '.join(map(repr, MODELS))}; got {model!r}")
+    parts = d.reduced_parts(model)
+    K = d.normal_form(model)
+    v = (d.a, d.abar, d.b, d.bbar, d.c)
+    sv = d.slow_variables(model)
+
+    def table(expr):
+        poly = sp.Poly(expr, d.P, d.Q)
+        return [(k, m, sp.lambdify(d.c, co, "math")) for (k, m), co in poly.terms()]
+
+    return {
+        "F": table(parts["F"]),
+        "g": table(parts["g"]),
+        "K": sp.lambdify(v, K, "numpy"),
+        "dA": sp.lambdify(v, -sp.I * sp.diff(K, d.abar), "numpy"),
+        "dB": sp.lambdify(v, -sp.I * sp.diff(K, d.bbar), "numpy"),
+        "za": sp.lambdify(v, sv["a"], "numpy"),
+        "zb": sp.lambdify(v, sv["b"], "numpy"),
+    }
+
+
+def _model(model):
+    _sf._coefficients(model)  # the ValueError naming the valid models
+    return _compiled(model)
+
+
+def slow_release(kappa: float, x0: float, y0: float, *, model: str = "reduced"):
+    """The slow variables ``(zeta_a, zeta_b)`` of a release from rest at ``(x0, y0)``.
+
+    The release in normal coordinates is ``a = x0/sqrt(2 c)``, ``b = y0/sqrt(2)``
+    (real: at rest), mapped by ``zeta = z - {z, W1}``.
+    """
+    f = _model(model)
+    kappa, x0, y0 = _sf._check(kappa, x0, y0)
+    cc = math.sqrt(1 - kappa)
+    a0 = x0 / math.sqrt(2 * cc)
+    b0 = y0 / math.sqrt(2)
+    args = (complex(a0), complex(a0), complex(b0), complex(b0), cc)
+    return complex(f["za"](*args)), complex(f["zb"](*args))
+
+
+def hamiltonian(A, B, kappa: float, *, model: str = "reduced"):
+    """The slow Hamiltonian ``K`` (without ``H0``) at normal-form amplitudes ``A, B``."""
+    f = _model(model)
+    cc = math.sqrt(1 - kappa)
+    A, B = np.asarray(A, dtype=complex), np.asarray(B, dtype=complex)
+    return np.real(f["K"](A, np.conj(A), B, np.conj(B), cc))
+
+
+def rhs(A, B, kappa: float, *, model: str = "reduced"):
+    """``(dA/dt, dB/dt) = (-i dK/dAbar, -i dK/dBbar)``: the second-order slow flow."""
+    f = _model(model)
+    cc = math.sqrt(1 - kappa)
+    A, B = np.asarray(A, dtype=complex), np.asarray(B, dtype=complex)
+    args = (A, np.conj(A), B, np.conj(B), cc)
+    return f["dA"](*args), f["dB"](*args)
+
+
+def _poly(table, cc, N, shift):
+    """``sum C_km(c) N^(k+m-shift) u^k (1-u)^m`` as a numpy Polynomial in ``u = P/N``."""
+    from numpy.polynomial import Polynomial as Pol
+
+    u, w = Pol([0.0, 1.0]), Pol([1.0, -1.0])
+    out = Pol([0.0])
+    for k, m, fn in table:
+        out = out + fn(cc) * N ** (k + m - shift) * u**k * w**m
+    return out
+
+
+def period(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> float | None:
+    """Modulation period of the second-order slow flow (quadrature).
+
+    ``None`` when there is no modulation (``kappa = 0`` or a release on an axis).
+    """
+    from numpy.polynomial import Polynomial as Pol
+    from scipy.integrate import quad
+
+    f = _model(model)
+    kappa, x0, y0 = _sf._check(kappa, x0, y0)
+    if kappa == 0 or x0 == 0 or y0 == 0:
+        return None
+    cc = math.sqrt(1 - kappa)
+    za, zb = slow_release(kappa, x0, y0, model=model)
+    N = abs(za) ** 2 + abs(zb) ** 2
+    u0 = abs(za) ** 2 / N
+    Fp = _poly(f["F"], cc, N, 2)  # F / N^2
+    gp = _poly(f["g"], cc, N, 0) * Pol([0.0, 1.0]) * Pol([1.0, -1.0])  # g P Q / N^2
+    chi = np.conj(za) ** 2 * zb**2
+    E = Fp(u0) + gp(u0) * 2 * chi.real / (abs(za) ** 2 * abs(zb) ** 2)
+    R = 16 * gp**2 - 4 * (E - Fp) ** 2  # (dP/dt)^2 / N^4
+    roots = R.roots()
+    real = np.sort(roots[np.abs(roots.imag) <= 1e-9 * (1 + np.abs(roots.real))].real)
+    tol = 1e-10
+    # The orbit runs between two consecutive roots around u0 with R > 0 between them
+    # (u0 is itself a root when the slow variables are real, chi = 0).
+    pairs = [
+        (lo, hi)
+        for lo, hi in zip(real[:-1], real[1:], strict=True)
+        if lo <= u0 + tol and hi >= u0 - tol and hi - lo > tol and R((lo + hi) / 2) > 0
+    ]
+    if not pairs:  # pragma: no cover - no bounded orbit
+        raise ValueError(
+            f"the second-order slow flow has no bounded orbit at kappa={plain(kappa)}, "
+            f"x0={plain(x0)}, y0={plain(y0)}"
+        )
+    ua, ub = pairs[0]
+    S, _ = divmod(R, Pol([-ua, 1.0]) * Pol([ub, -1.0]))
+
+    def integrand(theta):
+        u = ua + (ub - ua) * math.sin(theta) ** 2
+        return 2.0 / math.sqrt(S(u))
+
+    val, _err = quad(integrand, 0.0, math.pi / 2, limit=200, epsabs=0, epsrel=1e-12)
+    return 2 * val / N
+
+
+def predict(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Modulation:
+    """The second-order slow flow's :class:`Modulation` (``slowflow.predict(order=2)``).
+
+    ``period`` and ``delta_sigma = ±pi/T`` (sign of the first order's) are of
+    second order; the line frequencies σ and the ratios ζ are the first-order
+    values of :func:`pendulum.theory.slowflow.predict` (``meta["order"] = 2``,
+    ``meta["second_order_fields"] = ("period", "delta_sigma")``).
+    """
+    first = _sf.predict(kappa, x0, y0, model=model, order=1)
+    meta = dict(first.meta)
+    meta.update(order=2, second_order_fields=("period", "delta_sigma"))
+    if first.period is None:
+        return dataclasses.replace(first, meta=meta)
+    T = period(kappa, x0, y0, model=model)
+    ds = math.copysign(math.pi / T, first.delta_sigma)
+    return dataclasses.replace(first, period=float(T), delta_sigma=float(ds), meta=meta)
+
+
+def validity(kappa, x0, y0, *, model: str = "reduced") -> str | None:
+    """``None`` where :func:`predict` has an answer, else the short reason."""
+    return _sf.validity(kappa, x0, y0, model=model)
