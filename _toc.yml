@@ -26,6 +26,7 @@ parts:
       - file: book/07_beyond
         sections:
           - file: book/exercises/07_your_apparatus
+      - file: book/07b_one_order_further
       - file: book/08_your_pendulum
         sections:
           - file: book/exercises/08_your_record
