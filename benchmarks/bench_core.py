@@ -8,6 +8,9 @@ sigma_x and delta sigma against a reference run at tolerance 1e-15.
     (b) solve_ivp(DOP853, rtol=1e-11, atol=1e-13) with a Python right-hand side
         (2x2 mass matrix solved by numpy), then a Hann-windowed FFT peak search
     (c) the scipy fallback of (a): simulate(backend="scipy") + modulation
+    (d) model="sphere" on the default backend (same case), against (a)
+    (e) heyoka only: the cost of the per-step callback that makes Ctrl-C work,
+        propagate_grid with and without it
 
 Goals: (a) at least 100x faster than (b) at equal or better accuracy; (c) no
 slower than (b). This script never fails on timing: it prints the ratios.
@@ -106,6 +109,35 @@ def main(argv=None):
     print(f"ratio (b)/(c) = {t_b / t_c:.2f}x   (goal >= 1x)")
     acc = rows[0][2] <= rows[1][2] and rows[0][3] <= rows[1][3]
     print(f"accuracy of (a) equal or better than (b): {'yes' if acc else 'NO'}")
+
+    sphere = lambda: pendulum.simulate(KAPPA, X0, Y0, T_MAX, model="sphere", backend=backend)
+    sphere()
+    t_d, _ = timed(sphere, args.repeat)
+    t_r, _ = timed(lambda: pendulum.simulate(KAPPA, X0, Y0, T_MAX, backend=backend), args.repeat)
+    print(
+        f"(d) simulate model='sphere' [{backend}]: {t_d:.4f} s, {t_d / t_r:.2f}x the reduced model"
+    )
+    if backend == "heyoka":
+        print(f"(e) per-step callback (Ctrl-C): {callback_overhead(args.repeat):.1%} extra time")
+
+
+def callback_overhead(repeat):
+    """Relative extra time of propagate_grid with the always-true callback simulate uses."""
+    from pendulum import simulation
+
+    m = pendulum.get_model("reduced")
+    ta, _ = simulation._compiled(m, float(np.finfo(float).eps))
+    grid = np.linspace(0.0, T_MAX, 4 * int(T_MAX) + 1)
+
+    def run(**kw):
+        ta.time = 0.0
+        ta.state[:] = [X0, Y0, 0.0, 0.0]
+        ta.pars[:] = [KAPPA][: len(ta.pars)]
+        ta.propagate_grid(grid, **kw)
+
+    bare, _ = timed(run, repeat)
+    with_cb, _ = timed(lambda: run(callback=lambda _ta: True), repeat)
+    return with_cb / bare - 1
 
 
 if __name__ == "__main__":

@@ -15,7 +15,7 @@ from .models import get_model, model_names
 from .params import Params
 from .records import Modulation, Trajectory
 from .simulation import IntegrationError, available_backends, simulate, simulate_many
-from .spectral import ModulationWarning, Peaks, Spectrum, modulation, peaks, spectrum
+from .spectral import ModulationWarning, Peaks, Spectrum, modulation, modulation_of, peaks, spectrum
 
 __all__ = [
     "Params",
@@ -32,6 +32,7 @@ __all__ = [
     "spectrum",
     "peaks",
     "modulation",
+    "modulation_of",
     "get_model",
     "model_names",
 ]

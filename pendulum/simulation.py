@@ -53,6 +53,7 @@ __all__ = [
     "available_backends",
     "default_backend",
     "estimate_cost",
+    "rod_frequency",
     "IntegrationError",
     "DEFAULT_GAMMA",
     "SAMPLES_PER_UNIT_TIME",
@@ -91,6 +92,8 @@ _ROD_STARTS = ("slow", "rest")
 #: models) and per period of the fast rod mode (3-DOF models).
 _SECONDS_PER_TIME = {"heyoka": 2e-6, "scipy": 5e-4}
 _SECONDS_PER_ROD_PERIOD = {"heyoka": 2e-6, "scipy": 2e-3}
+#: heyoka runs estimated to take longer than this check for Ctrl-C between steps.
+_CALLBACK_SECONDS = 0.05
 
 try:  # heyoka is optional: Linux wheels only.
     import heyoka as _hy
@@ -335,19 +338,20 @@ def _run_heyoka(ta, run: _Run, stop: threading.Event | None = None):
     ta.time = 0.0
     ta.state[:] = run.state0
     ta.pars[:] = [run.kappa, run.gamma, run.damping][: len(ta.pars)]
-    # The callback runs between Taylor steps: in the main thread it lets
-    # Python raise KeyboardInterrupt; in a worker it stops on ``stop``.
-    if stop is None:
-
-        def callback(_ta):
-            return True
-
-    else:
-
-        def callback(_ta):
-            return not stop.is_set()
-
-    res = ta.propagate_grid(run.grid, callback=callback)
+    # A callback runs between Taylor steps: in the main thread it lets Python
+    # raise KeyboardInterrupt; in a sweep's worker it stops on ``stop``. It
+    # costs 10-25 % of the run, so only runs that may take a while get one;
+    # shorter ones end before Ctrl-C could matter.
+    kw = {}
+    if (
+        estimate_cost(run.name, run.kappa, run.gamma, run.t_max, "heyoka")["seconds"]
+        > _CALLBACK_SECONDS
+    ):
+        if stop is None:
+            kw["callback"] = lambda _ta: True
+        else:
+            kw["callback"] = lambda _ta: not stop.is_set()
+    res = ta.propagate_grid(run.grid, **kw)
     outcome, out = res[0], res[-1]
     if stop is not None and stop.is_set():
         raise _Interrupted
