@@ -1330,6 +1330,109 @@ def typeset(items, names=None, wrap: int | None = None, dots: bool = True, hangi
     return Math(r"\begin{aligned}" + r" \\ ".join(rows) + r"\end{aligned}")
 
 
+# ------------------------------------------------------------ phase portrait
+@_styled
+def phase_portrait(
+    kappas: Sequence[float] = (0.01, 0.001, 0.0),
+    x0: float = 0.1,
+    y0: float = 0.2,
+    *,
+    model: str = "reduced",
+    levels: int = 14,
+    figsize=None,
+):
+    """The slow flow's phase portrait, one panel per ``κ``, at the release ``(x0, y0)``.
+
+    Each panel shows, in ``ψ = 2 (arg B − arg A)`` and ``P = |A|²/N``
+    (:mod:`pendulum.theory.slowflow_portrait`): level curves of the reduced
+    Hamiltonian (grey), the separatrix (black, dashed), the release orbit (the
+    slow flow's colour) and the release point. At ``κ = 0`` the release is a
+    fixed point and the line ``ψ = 0`` is drawn as the line of fixed points.
+
+    Parameters
+    ----------
+    kappas : sequence of float
+        One panel each (1 to 4 panels).
+    x0, y0 : float
+        The release from rest.
+    model : {"reduced", "sphere"}
+    levels : int
+        Number of grey level curves.
+    figsize : tuple, optional
+
+    Returns
+    -------
+    fig, axes
+    """
+    from .theory import slowflow_portrait as sp_
+
+    kappas = list(kappas)
+    if not 1 <= len(kappas) <= 4:
+        raise ValueError(f"kappas has {len(kappas)} values; give 1 to 4 (one panel each)")
+    portraits = [sp_.portrait(k, x0, y0, model=model) for k in kappas]
+    n = len(kappas)
+    if figsize is None:
+        figsize = (min(3.0 * n + 0.4, 9.5), 3.3)
+    fig, axes = plt.subplots(1, n, figsize=figsize, sharey=True, squeeze=False)
+    axes = axes[0]
+    color = SOURCE_COLORS["slowflow" if model == "reduced" else "slowflow-sphere"]
+    for ax, por in zip(axes, portraits, strict=True):
+        lo, hi = float(np.min(por.h)), float(np.max(por.h))
+        ax.contour(
+            por.psi,
+            por.P,
+            por.h,
+            levels=np.linspace(lo, hi, levels + 2)[1:-1],
+            colors="0.65",
+            negative_linestyles="solid",
+            linewidths=0.6,
+        )
+        if por.separatrix_psi.size:
+            for sign in (1, -1):  # the branches psi > 0 and psi < 0
+                ax.plot(
+                    sign * por.separatrix_psi,
+                    por.separatrix_P,
+                    "--",
+                    color="black",
+                    lw=1.1,
+                    label="separatrix" if sign == 1 else None,
+                )
+        if por.fixed:
+            ax.plot([0, 0], [0, 1], "-", color="black", lw=2.2, alpha=0.35, label="fixed points")
+        else:
+            ax.plot(por.release_psi, por.release_P, "-", color=color, lw=2.0, label="release orbit")
+        ax.plot(
+            [0.0],
+            [por.release_P[por.release_psi.size // 2]],
+            "o",
+            color=color,
+            ms=6,
+            mec="black",
+            mew=0.6,
+            label="release",
+            zorder=4,
+        )
+        ax.set_xlim(-math.pi, math.pi)
+        ax.set_ylim(0, 1)
+        ax.set_xticks([-math.pi, 0, math.pi], [r"$-\pi$", "0", r"$\pi$"])
+        ax.set_xlabel(r"$\psi = 2(\arg B - \arg A)$")
+        ax.set_title(rf"$\kappa = {por.kappa:g}$, $\mu = {por.mu:.3g}$", fontsize=9)
+        _tidy(ax)
+    axes[0].set_ylabel(r"$P = |A|^2 / N$")
+    handles = {}
+    for ax in axes:
+        for hd, lb in zip(*ax.get_legend_handles_labels(), strict=True):
+            handles.setdefault(lb, hd)
+    fig.legend(
+        list(handles.values()),
+        list(handles),
+        loc="outside lower center",
+        ncols=len(handles),
+        fontsize=7.5,
+    )
+    return fig, axes
+
+
 # ----------------------------------------------------------------- animation
 def animation(
     traj: Trajectory,

@@ -117,3 +117,22 @@ def test_bad_input(kwargs, name):
     args = {"kappa": 0.01, "x0": 0.1, "y0": 0.2, **kwargs}
     with pytest.raises(ValueError, match=name):
         sp_.portrait(args.pop("kappa"), args.pop("x0"), args.pop("y0"), **args)
+
+
+def test_figure_draws_the_portrait():
+    import matplotlib.pyplot as plt
+
+    from pendulum import plots
+
+    fig, axes = plots.phase_portrait((0.01, 0.0))
+    try:
+        assert len(axes) == 2
+        por = sp_.portrait(0.01, 0.1, 0.2)
+        orbit = [ln for ln in axes[0].lines if ln.get_label() == "release orbit"][0]
+        assert np.allclose(orbit.get_ydata(), por.release_P)
+        assert not [ln for ln in axes[1].lines if ln.get_label() == "release orbit"]
+        assert [ln for ln in axes[1].lines if ln.get_label() == "fixed points"]
+    finally:
+        plt.close(fig)
+    with pytest.raises(ValueError, match="kappas"):
+        plots.phase_portrait(())

@@ -70,8 +70,9 @@ class Portrait:
     release_h : float
         The release level ``μ P0``.
     separatrix_psi, separatrix_P : ndarray
-        The separatrix ``P = 1 − μ/(1 − cos ψ)`` where it lies in ``[0, 1]``
-        (empty when ``μ >= 2`` or ``μ = 0``: at ``κ = 0`` the level ``h = 0`` is
+        The separatrix ``P = 1 − μ/(1 − cos ψ)``, its branch ``ψ > 0`` from
+        ``P = 0`` to ``ψ = π`` (the other branch is its mirror ``ψ → −ψ``;
+        empty when ``μ >= 2`` or ``μ = 0``: at ``κ = 0`` the level ``h = 0`` is
         the whole line ``ψ = 0`` of fixed points and the boundary ``P = 0, 1``).
     fixed : bool
         Whether the release is a fixed point of the slow flow.
@@ -179,9 +180,12 @@ def portrait(
     else:
         rpsi = np.linspace(-math.pi, math.pi, 721)
         rP = release_curve(mu, P0, rpsi)
-    fine = np.linspace(-math.pi, math.pi, 1441)
-    sP = separatrix(mu, fine)
-    keep = np.isfinite(sP)
+    if 0 < mu < 2:
+        # the branch psi > 0, from P = 0 (cos psi = 1 - mu) to psi = pi (P = 1 - mu/2)
+        sP = np.linspace(0.0, 1 - mu / 2, 400)
+        spsi = np.arccos(np.clip(1 - mu / (1 - sP), -1.0, 1.0))
+    else:
+        sP, spsi = np.empty(0), np.empty(0)
     return Portrait(
         kappa=kappa,
         x0=x0,
@@ -195,7 +199,7 @@ def portrait(
         release_psi=rpsi,
         release_P=rP,
         release_h=mu * P0,
-        separatrix_psi=fine[keep],
-        separatrix_P=sP[keep],
+        separatrix_psi=spsi,
+        separatrix_P=sP,
         fixed=bool(fixed),
     )
