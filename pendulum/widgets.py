@@ -751,12 +751,12 @@ class Explorer:
             line.set_data(fs, [yv] * len(fs))
 
         # Title.
-        name = {"linear": "linear", "reduced": "reduced (paper)", "exact": "exact"}[inp["model"]]
+        name = _LABEL[inp["model"]]  # "reduced model": pendulum.labels
         extra = f", damping β = {inp['damping']:g}" if inp["damping"] else ""
         secs = res.seconds(unit)
         # a dimensionless T is never set equal to seconds: "T = 703.8 (224.7 s at l = 1 m)"
         self.suptitle.set_text(
-            f"{name} model, κ = {inp['kappa']:g}, x₀ = {inp['x0']:.4g}, "
+            f"{name}, κ = {inp['kappa']:g}, x₀ = {inp['x0']:.4g}, "
             f"y₀ = {inp['y0']:.4g}{extra}   ·   T = {unit:.4g}"
             + (f" ({secs:.4g} s at l = {inp['length']:g} m)" if secs else "")
             + f", from {res.reference}"
