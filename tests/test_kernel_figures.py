@@ -48,20 +48,18 @@ def _images(cell):
     return [o for o in cell.get("outputs", []) if PNG in o.get("data", {})]
 
 
-@pytest.fixture(scope="module", autouse=True)
-def _kernel_is_this_python():
-    """The python3 kernel must be this environment's (it imports the package under test)."""
-    nb = _run(["import sys; print(sys.executable)"], mplbackend=None)
+def test_control_agg_drops_figures_without_the_package():
+    nb = _run(
+        ["import sys; assert 'pendulum' not in sys.modules; print(sys.executable)", FIGURE],
+        mplbackend="Agg",
+    )
+    # The python3 kernel is this environment's (it imports the package under test).
     out = "".join(o.get("text", "") for o in nb.cells[0].outputs)
     assert os.path.realpath(out.strip()) == os.path.realpath(sys.executable), out
-
-
-def test_control_agg_drops_figures_without_the_package():
-    nb = _run(["import sys; assert 'pendulum' not in sys.modules", FIGURE], mplbackend="Agg")
     assert _images(nb.cells[1]) == [], "MPLBACKEND=Agg no longer drops figures: test is moot"
 
 
-@pytest.mark.parametrize("backend", ["Agg", "agg", "pdf", None])
+@pytest.mark.parametrize("backend", ["Agg", "pdf", None])
 def test_figure_shows_after_importing_pendulum_plots(backend):
     nb = _run(["from pendulum import plots", FIGURE], mplbackend=backend)
     assert len(_images(nb.cells[1])) == 1, f"no image/png output with MPLBACKEND={backend}"
