@@ -39,17 +39,9 @@ import math
 import numbers
 from collections.abc import Sequence
 
+from .labels import FIELD_SYMBOLS as _FIELD_SYMBOLS
+from .labels import SOURCE_LABELS as _SOURCE_LABELS
 from .records import MODULATION_FIELDS, Modulation
-
-try:  # one label table for the whole package (pendulum/labels.py), once it exists
-    from .labels import FIELD_SYMBOLS as _FIELD_SYMBOLS
-except ImportError:  # pragma: no cover - until pendulum.labels lands
-    from .records import _SYMBOLS as _FIELD_SYMBOLS
-
-try:
-    from .labels import SOURCE_LABELS as _SOURCE_LABELS
-except ImportError:  # pragma: no cover - until pendulum.labels lands
-    _SOURCE_LABELS = {}
 
 __all__ = ["Table", "table", "modulation_table", "format_value"]
 
