@@ -9,10 +9,13 @@ may hang: the slow flow's cost does not grow as kappa -> 0.
 from __future__ import annotations
 
 import math
+import warnings
 
 import mpmath
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from pendulum import multiscale, slowflow, theory
 
@@ -174,6 +177,11 @@ ROWS = [
         lambda: multiscale.amplitudes(0.01, 0.0, 0.2),
         (theory.NoPhysicalRoot, "sqrt(2 kappa) = 0.141421"),
     ),
+    (
+        "multiscale kappa tiny against the amplitudes: bounded, refused",
+        lambda: multiscale.predict(1e-300, 1e-104, 1e-104),
+        (theory.NoPhysicalRoot, "the continuation did not reach the release"),
+    ),
     ("registry unknown theory", lambda: theory.get("wkb"), (ValueError, "the theories are")),
     (
         "registry validity of a bad kappa names it",
@@ -198,3 +206,37 @@ def test_row(call, expected):
 
 def test_the_table_is_large_enough():
     assert len(ROWS) >= 12
+
+
+_value = st.one_of(
+    st.just(0.0),
+    st.floats(-0.7, 0.7),
+    st.floats(-300, -1).map(lambda e: 10.0**e),
+    st.floats(-300, -1).map(lambda e: -(10.0**e)),
+)
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    kappa=st.one_of(st.just(0.0), st.floats(-300, -0.01).map(lambda e: 10.0**e)),
+    x0=_value,
+    y0=_value,
+)
+def test_paper_formulas_are_finite_or_say_why(kappa, x0, y0):
+    """multiscale.predict: a finite record (validity None) or a ValueError (validity says why).
+
+    No floating-point warning either (a 0/0 once leaked from the root continuation).
+    """
+    th = theory.get("multiscale")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        reason = th.validity(kappa, x0, y0)
+        try:
+            m = multiscale.predict(kappa, x0, y0)
+        except ValueError as exc:
+            assert reason is not None
+            assert "np.float" not in str(exc)
+            return
+    assert reason is None
+    for v in m.as_dict().values():
+        assert v is None or math.isfinite(v)

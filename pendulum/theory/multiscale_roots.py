@@ -48,16 +48,19 @@ def _release_map(kappa, a_, b_):
 
 
 def _jacobian(kappa, a_, b_, dx, dy):
+    """Jacobian of :func:`_release_map`, written with ratios (no ``dx**2`` underflow)."""
     c = 1 - kappa
+    uy = b_ / dx
+    vx, vy = a_ / dy, b_ / dy
     return np.array(
         [
             [
-                1 + c * b_**2 / dx + 2 * c * a_**2 * b_**2 / dx**2,
-                2 * c * a_ * b_ / dx - 4 * c * a_ * b_**3 / dx**2,
+                1 + c * b_ * uy + 2 * c * (a_ * uy) ** 2,
+                2 * c * a_ * uy - 4 * c * (a_ * uy) * (b_ * uy),
             ],
             [
-                2 * c * a_ * b_ / dy - 4 * c * a_**3 * b_ / dy**2,
-                1 + c * a_**2 / dy + 2 * c * a_**2 * b_**2 / dy**2,
+                2 * c * b_ * vx - 4 * c * (a_ * vy) * (a_ * vx),
+                1 + c * a_ * vx + 2 * c * (b_ * vx) ** 2,
             ],
         ]
     )
@@ -160,6 +163,10 @@ def amplitudes(kappa, x0, y0) -> tuple[float, float]:
 
 _RESONANT = "use kappa > 0, or the resonant slow flow (pendulum.slowflow) at kappa = 0"
 
+#: Most continuation steps :func:`amplitudes` takes (a few hundred suffice where the
+#: expansion applies); beyond, the release is refused as outside its validity.
+_MAX_STEPS = 5000
+
 
 def _continue(kappa, x0, y0):
     scale = max(abs(x0), abs(y0))
@@ -170,7 +177,19 @@ def _continue(kappa, x0, y0):
     min_ds = 1e-13
     tol = 1e-13 * scale
     reason = None
+    steps = 0
     while s < 1.0:
+        steps += 1
+        if steps > _MAX_STEPS:  # bounded cost: kappa tiny against the amplitudes squared
+            raise _no_root(
+                kappa,
+                x0,
+                y0,
+                f"the continuation did not reach the release in {_MAX_STEPS} steps (it got to "
+                f"s = {s:.3g}): kappa is tiny against x0**2 + y0**2 = {x0 * x0 + y0 * y0:.3g}, "
+                "where the expansion is resonant",
+                _RESONANT,
+            )
         s_new = min(1.0, s + ds)
         _, _, dx, dy = _release_map(kappa, z[0], z[1])
         J = _jacobian(kappa, z[0], z[1], dx, dy)
