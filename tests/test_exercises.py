@@ -50,9 +50,7 @@ def test_catalog_covers_the_course():
         levels = {r["level"] for r in CATALOG if r["chapter"] == chapter}
         assert levels == set(LEVELS), (chapter, levels)
         numbers = [int(r["id"].split(".")[1]) for r in CATALOG if r["chapter"] == chapter]
-        # chapter 8's notebook continues after the chapter's own three exercises (8.1-8.3)
-        first = 4 if chapter == 8 else 1
-        assert numbers == list(range(first, first + len(numbers))), (chapter, numbers)
+        assert numbers == list(range(1, 1 + len(numbers))), (chapter, numbers)
     assert sum(r["kind"] == "code" for r in CATALOG) >= 5
 
 
@@ -80,7 +78,7 @@ def test_chapter_exercise_directives_are_registered():
         ex = exercises.get(row["id"])
         if ex.where.startswith("book/0") and not ex.where.startswith("book/exercises"):
             assert ex.label, ex.id
-    for path in sorted((ROOT / "book").glob("0[1-7]_*.md")):
+    for path in sorted((ROOT / "book").glob("0[1-8]_*.md")):
         text = path.read_text()
         section = text[text.index("\n## Exercises\n") :]
         found = re.findall(r"^:label: (ex-[\w-]+)$", section, re.MULTILINE)
@@ -307,6 +305,21 @@ def test_stored_roots_and_the_papers_period():
     T_num = _T(0.01, 0.04, 0.08, 8000).period
     periods = [4 * math.pi / abs(x * x - y * y + 0.02) for x, y in roots]
     assert np.allclose(roots[int(np.argmin(np.abs(np.array(periods) - T_num)))], (a, b))
+
+
+def test_stored_tilt_is_the_synthetic_records_truth():
+    """8.2's reference: the tilt the generator wrote into the record, and analyse finds it."""
+    import json
+
+    from pendulum import experiment, tracker
+
+    path = ROOT / "book" / "data" / "synthetic_tracker.txt"
+    line = next(x for x in path.read_text().splitlines() if x.startswith("# truth: "))
+    truth = json.loads(line.removeprefix("# truth: "))
+    assert math.isclose(math.degrees(truth["rotate"]), S["synthetic_tilt_deg"], rel_tol=1e-9)
+    track = tracker.load_csv(path)
+    found = experiment.analyse(track.t, track.x, track.y, length=1.0, windows=0)
+    assert abs(math.degrees(found.meta["rotation"]) - S["synthetic_tilt_deg"]) < 0.1
 
 
 def test_closed_form_references():

@@ -64,6 +64,8 @@ STORED = {
     "rod_error_0.02": 0.020324,
     # Delta sigma at kappa = 0.01, release (alpha, 2 alpha), alpha = 0.01 ... 0.06
     "ds_alpha_sweep": (0.0049382, 0.0047301, 0.0044592, 0.0043149, 0.0045037, 0.0049830),
+    # the camera tilt (degrees) written into book/data/synthetic_tracker.txt's truth line
+    "synthetic_tilt_deg": 2.0,
 }
 
 
@@ -1923,7 +1925,101 @@ def _ch8():
     T_s = 135.1 * math.sqrt(1.00 / G)
     omega = math.sqrt(G / 1.00)
     half = math.log(2) / (3e-4 * omega)
+    tilt = STORED["synthetic_tilt_deg"] + 3.0  # the record's own tilt plus the 3° turned in
+    kappa, gamma = 0.05, 0.3  # the apparatus of exercise 8.3
+    rod = -(1 - gamma) * kappa  # the rod's share of T, -(1 - gamma) kappa
     return [
+        _ex(
+            "8.1",
+            8,
+            FY,
+            MC,
+            "How long must you film?",
+            "chapter 8, 'The analysis'",
+            Choice(
+                {
+                    "A": "At 120 s κ and T stay close to the full record's, but there are no "
+                    "error bars (too short for sub-windows); 60 s is refused with a "
+                    "ValueError that says how long to film.",
+                    "B": "At 120 s the error bars grow by √(300/120); at 60 s κ and T come "
+                    "out about ten per cent off, without a warning.",
+                    "C": "Nothing changes: the spectral lines are as sharp in 60 s as in 300 s.",
+                    "D": "At 120 s κ is off by half; at 60 s analyse returns NaN.",
+                },
+                "A",
+                {
+                    "B": "run it: analyse never returns a silently wrong number; it says "
+                    "when a record is too short, and why a value has no error bar.",
+                    "C": "a line's width is about 2π over the record's length, and the two "
+                    "lines are only 2Δσ apart: a short record cannot separate them.",
+                    "D": "run it: κ over 120 s is within a per cent, and a record too short "
+                    "raises a ValueError, never NaN.",
+                },
+            ),  # fmt: skip
+            CH[8],
+            label="ex-ch8-length",
+            minutes=15,
+            solution="A",
+            catches="guessing instead of running; trusting a value without its error bar",
+            mistakes=(("C", "2Δσ"),),
+        ),  # fmt: skip
+        _ex(
+            "8.2",
+            8,
+            AU,
+            NUM,
+            "A tilt left uncorrected",
+            "chapter 8, 'The analysis'",
+            Numeric(
+                tilt,
+                0.02,
+                "one number: the total camera tilt that rotate='auto' finds, in degrees",
+                mistakes=[
+                    (3.0, "this is only the tilt you added; the camera was already turned."),
+                    (
+                        STORED["synthetic_tilt_deg"],
+                        "this is the record's own tilt: did you analyse the turned data?",
+                    ),
+                    (
+                        STORED["synthetic_tilt_deg"] - 3.0,
+                        "you turned the data the other way: x' = x cos θ + y sin θ.",
+                    ),
+                    (math.radians(tilt), "meta['rotation'] is in radians; give degrees."),
+                ],
+                mistake_rtol=0.08,
+            ),  # fmt: skip
+            CH[8],
+            label="ex-ch8-tilt",
+            minutes=10,
+            solution=tilt,
+            catches="the added 3° alone; the other sense of rotation; radians",
+            mistakes=((3.0, "only the tilt you added"), (math.radians(tilt), "radians")),
+        ),  # fmt: skip
+        _ex(
+            "8.3",
+            8,
+            HS,
+            NUM,
+            "Which model for your apparatus?",
+            "chapter 8, 'An error budget'",
+            Numeric(
+                rod,
+                0.05,
+                "one number: the relative change of T, as a fraction (not in per cent)",
+                mistakes=[
+                    (-kappa, "this is −κ: only the rod's share 1 − γ of the mass moves T."),
+                    (-gamma * kappa, "this is −γκ; the share is 1 − γ, not γ."),
+                    (-rod, "the rod makes T shorter: check the sign."),
+                    (100 * rod, "give a fraction, not per cent."),
+                ],
+            ),  # fmt: skip
+            CH[8],
+            label="ex-ch8-model",
+            minutes=10,
+            solution=rod,
+            catches="−κ for −(1 − γ)κ; γ for 1 − γ; the sign; per cent",
+            mistakes=((-kappa, "−κ"), (-gamma * kappa, "γκ"), (-rod, "sign")),
+        ),  # fmt: skip
         _ex(
             "8.4",
             8,
