@@ -163,6 +163,19 @@ def test_order_two_period_within_half_a_percent_and_better_than_order_one(kappa,
     assert e2 < e1
 
 
+@pytest.mark.parametrize("kappa, x0, y0", [(0.002, 0.1, 0.2), (0.01, 0.1, 0.2), (0.05, 0.2, 0.2)])
+def test_sphere_order_two_within_half_a_percent_and_better_than_order_one(kappa, x0, y0):
+    T2 = s2.period(kappa, x0, y0, model="sphere")
+    traj = pendulum.simulate(kappa, x0, y0, 12 * T2, model="sphere", tol=_tol())
+    Tn = pendulum.modulation(traj).period
+    T1 = slowflow.predict(kappa, x0, y0, model="sphere").period
+    m2 = slowflow.predict(kappa, x0, y0, model="sphere", order=2)
+    assert m2.source == "slowflow-sphere" and m2.period == pytest.approx(T2, rel=1e-15)
+    e1, e2 = abs(T1 / Tn - 1), abs(T2 / Tn - 1)
+    assert e2 < 0.005
+    assert e2 < e1
+
+
 def test_convergence_orders():
     """Along kappa = 0.04 s^2, (x0, y0) = (0.1, 0.2) s: order 1 ~ s^2, order 2 ~ s^4.
 
