@@ -455,27 +455,7 @@ def _slow_flow(model: str):
     """The predict function of a model's resonant slow flow, from the theory registry."""
     from . import theory
 
-    name = KAPPA_MODELS[model]
-    if name in theory.names():
-        return theory.get(name).predict
-    # Until the registry holds the sphere's slow flow: the sphere is the paraboloid
-    # with three quarters of its coupling, H_s(δ) = (3/4) H_p(4δ/3) (both surfaces are
-    # isotropic, so the quartic averaged Hamiltonian is c1 N² − c L², and Airy's
-    # precession rates 3/8 and 1/2 give the ratio of c).
-    from .slowflow import detuning
-    from .slowflow import predict as parab
-
-    def predict(kappa, x0, y0):
-        d = 4 * detuning(kappa) / 3
-        m = parab(1 - (1 - d) ** 2, x0, y0)
-        ds = 0.75 * m.delta_sigma
-        sy = 1 - detuning(0.0) - (x0 * x0 + y0 * y0) / 16
-        return Modulation(
-            sigma_x=None, sigma_x_side=None, sigma_y=sy, sigma_y_side=None, delta_sigma=ds,
-            zeta_x=None, zeta_y=None, period=math.pi / abs(ds), source="slowflow-sphere",
-        )  # fmt: skip
-
-    return predict
+    return theory.get(KAPPA_MODELS[model]).predict
 
 
 def kappa_from_detuning(kappa_2d: float, gamma: float | None) -> float:
