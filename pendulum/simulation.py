@@ -95,13 +95,27 @@ _SECONDS_PER_ROD_PERIOD = {"heyoka": 2e-6, "scipy": 2e-3}
 #: heyoka runs estimated to take longer than this check for Ctrl-C between steps.
 _CALLBACK_SECONDS = 0.05
 
-try:  # heyoka is optional: Linux wheels only.
-    import heyoka as _hy
+#: heyoka is optional (Linux wheels only) and imported on first use: importing
+#: it takes seconds and loads SymPy, which ``import pendulum`` and the numeric
+#: theories should not pay for. ``[module or None, error message or None]``.
+_HEYOKA: list = []
 
-    _HEYOKA_ERROR: str | None = None
-except Exception as exc:  # pragma: no cover - exercised with heyoka hidden
-    _hy = None
-    _HEYOKA_ERROR = f"{type(exc).__name__}: {exc}"
+
+def _heyoka_module():
+    """The heyoka module, imported once on first use; ``None`` where it does not import."""
+    if not _HEYOKA:
+        with _HEYOKA_LOCK:
+            if not _HEYOKA:
+                try:
+                    import heyoka
+
+                    _HEYOKA[:] = [heyoka, None]
+                except Exception as exc:  # pragma: no cover - exercised with heyoka hidden
+                    _HEYOKA[:] = [None, f"{type(exc).__name__}: {exc}"]
+    return _HEYOKA[0]
+
+
+_HEYOKA_LOCK = threading.Lock()
 
 
 class IntegrationError(RuntimeError):
@@ -113,7 +127,7 @@ class IntegrationError(RuntimeError):
 
 def available_backends() -> tuple[str, ...]:
     """Backends that work in this process, fastest first."""
-    return ("heyoka", "scipy") if _hy is not None else ("scipy",)
+    return ("heyoka", "scipy") if _heyoka_module() is not None else ("scipy",)
 
 
 def default_backend() -> str:
@@ -166,9 +180,9 @@ def _resolve_backend(backend) -> str:
         )
     if backend == "auto":
         return default_backend()
-    if backend == "heyoka" and _hy is None:
+    if backend == "heyoka" and _heyoka_module() is None:
         raise ValueError(
-            f"backend='heyoka' is not available here ({_HEYOKA_ERROR}); "
+            f"backend='heyoka' is not available here ({_HEYOKA[1]}); "
             "use backend='scipy' or backend='auto'"
         )
     return backend
@@ -318,6 +332,7 @@ def _compiled(model: Model, tol: float, damped: bool = False):
     with _CACHE_LOCK:
         ta = _TA_CACHE.get(key)
         if ta is None:
+            _hy = _heyoka_module()
             names = model.variables + (("W",) if damped else ())
             syms = list(_hy.make_vars(*names))
             if damped:
@@ -355,7 +370,7 @@ def _run_heyoka(ta, run: _Run, stop: threading.Event | None = None):
     outcome, out = res[0], res[-1]
     if stop is not None and stop.is_set():
         raise _Interrupted
-    if outcome != _hy.taylor_outcome.time_limit:
+    if outcome != _heyoka_module().taylor_outcome.time_limit:
         raise IntegrationError(
             f"heyoka stopped at t = {ta.time:.6g} of {run.t_max:.6g} with outcome {outcome}; "
             "the initial condition may leave the model's domain"

@@ -387,3 +387,24 @@ def test_trajectory_records_what_it_ran_with(tmp_path):
     assert data.shape == (401, 7)
     assert np.array_equal(data[:, 1], traj.x)
     assert open(path).readline().strip() == "t,x,y,vx,vy,X,vX"
+
+
+def test_heyoka_is_imported_on_first_use_only():
+    """``import pendulum`` and the numeric theories load neither heyoka nor SymPy.
+
+    heyoka takes seconds to import and brings SymPy with it; the package imports it
+    only when a run needs it (or ``available_backends()`` asks).
+    """
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, pendulum, pendulum.multiscale, pendulum.slowflow\n"
+        "pendulum.multiscale.predict(0.01, 0.03, 0.06)\n"
+        "pendulum.slowflow.predict(0.01, 0.03, 0.06)\n"
+        "print('heyoka' in sys.modules, 'sympy' in sys.modules)\n"
+        "b = pendulum.available_backends()\n"
+        "print(('heyoka' in b) == ('heyoka' in sys.modules))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False", "False", "True"], out.stdout + out.stderr
