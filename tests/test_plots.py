@@ -338,3 +338,63 @@ def test_comparison_uses_the_longer_record_for_the_spectrum(run, measured):
     short = run.window(0, 800)
     fig, axes = plots.comparison(short, short, measured, spectrum_of=run)
     assert f"{run.t_max:.0f}" in axes[2].get_title(loc="left")
+
+
+# ------------------------------------------------- options added to the figures
+def test_energy_signed_in_units_of_epsilon(run):
+    eps = np.finfo(float).eps
+    fig, ax = plots.energy(run, signed=True, unit=eps, unit_label=r"$\varepsilon$")
+    assert ax.get_yscale() == "linear"
+    e = run.energy()
+    (line, zero) = ax.get_lines()  # the run and the dotted zero line, no epsilon line
+    np.testing.assert_allclose(line.get_ydata(), (e - e[0]) / abs(e[0]) / eps)
+    assert np.all(np.asarray(zero.get_ydata()) == 0.0)
+    assert r"units of $\varepsilon$" in ax.get_ylabel()
+    # without a unit: the plain signed error
+    fig, ax = plots.energy(run, signed=True)
+    np.testing.assert_allclose(ax.get_lines()[0].get_ydata(), (e - e[0]) / abs(e[0]))
+    assert "units of" not in ax.get_ylabel()
+    for bad in ({"unit": eps}, {"signed": True, "unit": -1.0}, {"signed": True, "unit": 0.0}):
+        with pytest.raises(ValueError, match="unit"):
+            plots.energy(run, **bad)
+
+
+@pytest.mark.parametrize("decades", [2.0, 6.5])
+def test_deviation_axis_spans_the_stated_decades(run, decades):
+    other = pendulum.simulate(0.01, 0.1, 0.2, t_max=2000.0, model="linear")
+    fig, ax = plots.deviation(run, other, decades=decades)
+    top = (np.hypot(other.x - run.x, other.y - run.y) / np.hypot(0.1, 0.2)).max()
+    low, high = ax.get_ylim()
+    assert np.isclose(np.log10(top / low), decades)  # `decades` below the largest distance
+    assert low < top < high
+    with pytest.raises(ValueError, match="decades"):
+        plots.deviation(run, other, decades=0)
+
+
+def test_trajectory_one_swing_in(run):
+    k = 10
+    fig, ax = plots.trajectory(run, one_swing_in=k)
+    path = ax.get_lines()[0]
+    x, y = np.asarray(path.get_xdata(), float), np.asarray(path.get_ydata(), float)
+    per = round(2 * np.pi / run.dt)  # samples per swing
+    gaps = np.isnan(x)
+    n_swings = len(range(0, len(run.t) - per, per * k))
+    assert gaps.sum() == n_swings and np.array_equal(gaps, np.isnan(y))
+    # each piece is a little over one swing of the record, starting every k swings
+    pieces = np.split(x, np.flatnonzero(gaps))
+    starts = [p[~np.isnan(p)][0] for p in pieces if np.any(~np.isnan(p))]
+    np.testing.assert_array_equal(starts, run.x[: n_swings * per * k : per * k])
+    assert per < np.count_nonzero(~gaps) / n_swings < 1.2 * per
+    assert np.count_nonzero(~gaps) < len(run.t) / (k / 2)  # far fewer points than the record
+    assert f"one swing in {k}" in path.get_label()
+    for bad in (0, True, 2.5):
+        with pytest.raises(ValueError, match="one_swing_in"):
+            plots.trajectory(run, one_swing_in=bad)
+
+
+def test_animation_html_alt_text(run):
+    alt = 'The bob traces an ellipse & turns "slowly"'
+    html = plots.animation_html(run.window(0, 300), n_frames=3, alt=alt)
+    assert '<img alt="The bob traces an ellipse &amp; turns &quot;slowly&quot;" id=' in html
+    default = plots.animation_html(run.window(0, 300), n_frames=3)
+    assert '<img alt="Animation in 3 frames of the bob' in default
