@@ -12,6 +12,8 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import pendulum
 from pendulum import slowflow
@@ -209,3 +211,27 @@ def test_bad_input_names_the_parameter():
 def test_release_on_an_axis_has_no_modulation():
     m = slowflow.predict(0.01, 0.0, 0.1, order=2)
     assert m.period is None and m.sigma_x is None
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    log_kappa=st.floats(-12, math.log10(0.95)),
+    x0=st.one_of(st.just(0.0), st.floats(-0.35, 0.35)),
+    y0=st.one_of(st.just(0.0), st.floats(-0.35, 0.35)),
+    model=st.sampled_from(s2.MODELS),
+)
+def test_order_two_is_finite_or_says_why(log_kappa, x0, y0, model):
+    """Never NaN, never a bare traceback; where it answers, T is near the first order's."""
+    kappa = 10.0**log_kappa
+    try:
+        m = slowflow.predict(kappa, x0, y0, model=model, order=2)
+    except ValueError as exc:
+        msg = str(exc)
+        assert any(name in msg for name in ("kappa", "x0", "y0")), msg
+        assert "np.float" not in msg
+        return
+    for v in m.as_dict().values():
+        assert v is None or math.isfinite(v)
+    if m.period is not None:
+        T1 = slowflow.period(kappa, x0, y0, model=model)
+        assert 0 < m.period and abs(m.period / T1 - 1) < 0.3

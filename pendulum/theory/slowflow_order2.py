@@ -119,6 +119,8 @@ def period(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> flo
     """Modulation period of the second-order slow flow (quadrature).
 
     ``None`` when there is no modulation (``kappa = 0`` or a release on an axis).
+    For amplitudes so small that ``N < 1e-17 min(1, delta)`` the second-order
+    terms are below the round-off of ``T`` and the first-order period is returned.
     """
     from numpy.polynomial import Polynomial as Pol
     from scipy.integrate import quad
@@ -128,6 +130,11 @@ def period(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> flo
     if kappa == 0 or x0 == 0 or y0 == 0:
         return None
     cc = math.sqrt(1 - kappa)
+    delta = _sf.detuning(kappa)
+    if 0.5 * (x0 * x0 / cc + y0 * y0) < 1e-17 * min(1.0, delta):
+        # The second-order terms change T by a relative O(N (1 + N/delta)): below the
+        # round-off of T here, where the quadrature's polynomial would overflow.
+        return _sf.period(kappa, x0, y0, model=model)
     za, zb = slow_release(kappa, x0, y0, model=model)
     N = abs(za) ** 2 + abs(zb) ** 2
     u0 = abs(za) ** 2 / N
@@ -135,10 +142,20 @@ def period(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> flo
     gp = _poly(f["g"], cc, N, 0) * Pol([0.0, 1.0]) * Pol([1.0, -1.0])  # g P Q / N^2
     chi = np.conj(za) ** 2 * zb**2
     E = Fp(u0) + gp(u0) * 2 * chi.real / (abs(za) ** 2 * abs(zb) ** 2)
-    R = 16 * gp**2 - 4 * (E - Fp) ** 2  # (dP/dt)^2 / N^4
-    roots = R.roots()
+    # (dP/dt)^2 / N^4 = (4 g P Q - 2 (E - F)) (4 g P Q + 2 (E - F)): the roots of the two
+    # cubic factors separately (better conditioned than those of the product).
+    Rm, Rp = 4 * gp - 2 * (E - Fp), 4 * gp + 2 * (E - Fp)
+    R = Rm * Rp
+    roots = np.concatenate([Rm.roots(), Rp.roots()])
     real = np.sort(roots[np.abs(roots.imag) <= 1e-9 * (1 + np.abs(roots.real))].real)
-    tol = 1e-10
+    # A release from rest maps to real slow variables (chi = 0): u0 is then itself a root
+    # of the first factor, which the root finder returns only to about 1e-9 when the
+    # other roots are large (tiny kappa); put it back exactly.
+    if len(real):
+        near = int(np.argmin(np.abs(real - u0)))
+        if abs(real[near] - u0) < 1e-6 and abs(Rm(u0)) <= 1e-9 * np.max(np.abs(Rm.coef)):
+            real[near] = u0
+    tol = 1e-12
     # The orbit runs between two consecutive roots around u0 with R > 0 between them
     # (u0 is itself a root when the slow variables are real, chi = 0).
     pairs = [
