@@ -38,6 +38,10 @@ __all__ = ["MODELS", "slow_release", "hamiltonian", "rhs", "period", "predict", 
 
 MODELS = _sf.MODELS
 
+#: Smallest share ``min(|zeta_a|^2, |zeta_b|^2)/N`` of the action the quadrature
+#: resolves: nearer an axis the turning points are lost in round-off.
+_SHARE_MIN = 1e-9
+
 
 @cache
 def _compiled(model):
@@ -138,6 +142,15 @@ def period(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> flo
     za, zb = slow_release(kappa, x0, y0, model=model)
     N = abs(za) ** 2 + abs(zb) ** 2
     u0 = abs(za) ** 2 / N
+    share = min(u0, 1 - u0)
+    if share < _SHARE_MIN:
+        name, big = ("x0", y0) if u0 < 0.5 else ("y0", x0)
+        raise ValueError(
+            f"the release x0={plain(x0)}, y0={plain(y0)} is too close to an axis for the "
+            f"second-order quadrature in double precision: the smaller share of the action "
+            f"is {share:.3g}, below {_SHARE_MIN:g} (use |{name}| >= "
+            f"{abs(big) * math.sqrt(_SHARE_MIN):.2g}, or order=1)"
+        )
     Fp = _poly(f["F"], cc, N, 2)  # F / N^2
     gp = _poly(f["g"], cc, N, 0) * Pol([0.0, 1.0]) * Pol([1.0, -1.0])  # g P Q / N^2
     chi = np.conj(za) ** 2 * zb**2
@@ -173,7 +186,13 @@ def period(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> flo
 
     def integrand(theta):
         u = ua + (ub - ua) * math.sin(theta) ** 2
-        return 2.0 / math.sqrt(S(u))
+        value = S(u)
+        if not value > 0:  # pragma: no cover - round-off beyond the guards above
+            raise ValueError(
+                f"the second-order period is not resolved in double precision at "
+                f"kappa={plain(kappa)}, x0={plain(x0)}, y0={plain(y0)}; use order=1"
+            )
+        return 2.0 / math.sqrt(value)
 
     val, _err = quad(integrand, 0.0, math.pi / 2, limit=200, epsabs=0, epsrel=1e-12)
     return 2 * val / N
