@@ -208,6 +208,13 @@ def test_bad_input_names_the_parameter():
         slowflow.predict(0.01, 0.05, 0.1, order=3)
 
 
+def test_release_too_near_an_axis_is_refused_with_the_usable_range():
+    with pytest.raises(ValueError, match=r"x0=1e-07.*\|x0\| >= "):
+        slowflow.predict(0.01, 1e-7, 0.2, order=2)
+    assert "too close to an axis" in s2.validity(0.01, 1e-7, 0.2)
+    assert s2.validity(0.01, 1e-4, 0.2) is None
+
+
 def test_release_on_an_axis_has_no_modulation():
     m = slowflow.predict(0.01, 0.0, 0.1, order=2)
     assert m.period is None and m.sigma_x is None

@@ -218,4 +218,11 @@ def predict(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Mo
 
 def validity(kappa, x0, y0, *, model: str = "reduced") -> str | None:
     """``None`` where :func:`predict` has an answer, else the short reason."""
-    return _sf.validity(kappa, x0, y0, model=model)
+    reason = _sf.validity(kappa, x0, y0, model=model)
+    if reason is not None:
+        return reason
+    try:
+        period(kappa, x0, y0, model=model)
+    except ValueError as exc:
+        return f"invalid input: {exc}"
+    return None
