@@ -125,6 +125,27 @@ def period(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> flo
     ``None`` when there is no modulation (``kappa = 0`` or a release on an axis).
     For amplitudes so small that ``N < 1e-17 min(1, delta)`` the second-order
     terms are below the round-off of ``T`` and the first-order period is returned.
+
+    Parameters
+    ----------
+    kappa : float
+        ``0 <= kappa < 1``.
+    x0, y0 : float
+        Release point from rest, ``x0**2 + y0**2 < 0.25``.
+    model : {"reduced", "sphere"}
+        The model whose Hamiltonian is normalised.
+
+    Returns
+    -------
+    float or None
+        ``T`` in units of ``1/omega_y``.
+
+    Raises
+    ------
+    ValueError
+        For invalid input, and for a release so close to an axis (the smaller
+        share of the action below ``1e-9``) that the quadrature's turning
+        points are lost in round-off; the message gives the usable range.
     """
     from numpy.polynomial import Polynomial as Pol
     from scipy.integrate import quad
@@ -205,6 +226,20 @@ def predict(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Mo
     second order; the line frequencies σ and the ratios ζ are the first-order
     values of :func:`pendulum.theory.slowflow.predict` (``meta["order"] = 2``,
     ``meta["second_order_fields"] = ("period", "delta_sigma")``).
+
+    Parameters
+    ----------
+    kappa : float
+        ``0 <= kappa < 1``.
+    x0, y0 : float
+        Release point from rest, ``x0**2 + y0**2 < 0.25``.
+    model : {"reduced", "sphere"}
+        The model.
+
+    Returns
+    -------
+    Modulation
+        ``source`` as for the first order (``"slowflow"``, ``"slowflow-sphere"``).
     """
     first = _sf.predict(kappa, x0, y0, model=model, order=1)
     meta = dict(first.meta)
