@@ -1248,19 +1248,25 @@ class _Pair:
 #: characters of LaTeX source (a rough measure of its printed width).
 LINE_CHARS = 170
 
+#: Without ``wrap``, a sum whose LaTeX is longer than this many characters (about the width
+#: of a 390 px phone's column) is broken before the term that would take a line past it.
+PHONE_CHARS = 100
+
 
 def _latex_lines(expr, wrap):
     import sympy as sp
 
-    if wrap is None or not isinstance(expr, sp.Add):
+    if not isinstance(expr, sp.Add) or (wrap is None and len(sp.latex(expr)) <= PHONE_CHARS):
         return [sp.latex(expr)]
+    limit = LINE_CHARS if wrap is not None else PHONE_CHARS
+    wrap = wrap if wrap is not None else len(expr.args)
     terms = expr.as_ordered_terms()
     lines, cur, count = [], "", 0
     for k, term in enumerate(terms):
         tex = sp.latex(term)
         if k > 0:
             tex = tex if tex.startswith("-") else "+ " + tex
-        if count and (count >= wrap or len(cur) + len(tex) > LINE_CHARS):
+        if count and (count >= wrap or len(cur) + len(tex) > limit):
             lines.append(cur)
             cur, count = "", 0
         cur += " " + tex
@@ -1282,7 +1288,9 @@ def typeset(items, names=None, wrap: int | None = None, dots: bool = True, hangi
     names : sequence of str, optional
         Labels for a list (LaTeX allowed).
     wrap : int, optional
-        Break a long sum after this many terms per line.
+        Break a long sum after this many terms per line. By default a sum whose LaTeX
+        is longer than :data:`PHONE_CHARS` is broken before the term that would take a
+        line past it, so that it fits a phone's screen.
     dots : bool
         Use dot notation for time derivatives (:func:`dot_notation`).
     hanging : bool

@@ -398,3 +398,19 @@ def test_animation_html_alt_text(run):
     assert '<img alt="The bob traces an ellipse &amp; turns &quot;slowly&quot;" id=' in html
     default = plots.animation_html(run.window(0, 300), n_frames=3)
     assert '<img alt="Animation in 3 frames of the bob' in default
+
+
+def test_typeset_breaks_a_long_sum_for_a_phone_by_default():
+    import sympy as sp
+
+    x = sp.Symbol("x")
+    long = sum(sp.Symbol(f"a_{k}") * x**k / sp.Symbol(f"l_{k}") ** 2 for k in range(1, 12))
+    assert len(sp.latex(long)) > plots.PHONE_CHARS
+    tex = plots.typeset(sp.Eq(sp.Symbol("s"), long)).data
+    body = tex.removeprefix(r"\begin{aligned}").removesuffix(r"\end{aligned}")
+    lines = body.split(r" \\ ")
+    assert len(lines) >= 2
+    assert all(len(line.replace(r"& \qquad", "")) < plots.PHONE_CHARS + 25 for line in lines)
+    assert sum(line.count("a_{") for line in lines) == 11  # no term lost or repeated
+    short = sp.Symbol("a") + sp.Symbol("b")
+    assert r"\qquad" not in plots.typeset(sp.Eq(sp.Symbol("s"), short)).data
