@@ -25,8 +25,8 @@ parts:
           - file: book/exercises/06_sweeps
       - file: book/07_beyond
         sections:
+          - file: book/07b_one_order_further # 7.1: a section of chapter 7, so chapter 8 stays 8
           - file: book/exercises/07_your_apparatus
-      - file: book/07b_one_order_further
       - file: book/08_your_pendulum
         sections:
           - file: book/exercises/08_your_record

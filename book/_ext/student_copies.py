@@ -73,9 +73,15 @@ def add_download_box(app, doctree, docname) -> None:
 
 
 def _retarget(obj, old: str, new: str) -> None:
+    """Point the launch buttons (absolute Binder/Colab URLs) from ``old`` to ``new``.
+
+    Relative URLs, such as the theme's "download the source" button
+    (``_sources/...``), are left alone: the committed student copy is not among
+    the built book's sources, and the download box offers it instead.
+    """
     if isinstance(obj, dict):
         for key, value in obj.items():
-            if key == "url" and isinstance(value, str):
+            if key == "url" and isinstance(value, str) and "://" in value:
                 obj[key] = value.replace(old, new)
             else:
                 _retarget(value, old, new)
