@@ -149,3 +149,18 @@ def test_the_symbolic_side_is_reachable_under_the_old_names():
     with pytest.raises(AttributeError):
         multiscale.no_such_name  # noqa: B018
     assert math.isfinite(multiscale.period(0.01, 0.03, 0.06))
+
+
+def test_the_facade_lists_every_public_name_of_the_theory_modules():
+    """pendulum.multiscale's name lists (kept so the SymPy side loads lazily) cannot drift."""
+    import importlib
+
+    from pendulum import multiscale
+
+    modules = (*multiscale._SYMBOLIC_MODULES, "pendulum.theory.multiscale_formulas")
+    public = set()
+    for name in modules:
+        public |= set(importlib.import_module(name).__all__)
+    assert public <= set(multiscale.__all__), sorted(public - set(multiscale.__all__))
+    for name in multiscale.__all__:
+        assert getattr(multiscale, name) is not None, name
