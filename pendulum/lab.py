@@ -365,8 +365,8 @@ def error_budget(points=PAPER_RELEASES, *, gamma: float = DEFAULT_GAMMA) -> Budg
         rows.append(BudgetRow(kappa, x0, y0, periods, shares))
     verdict = (
         "Compare a measurement with the exact model (3-D rod on the sphere) at the fitted "
-        "kappa, or with the sphere's slow flow, which differs from it by the rod's reduction, "
-        "of order (1 - gamma) kappa. The reduced model and the paper's formulas describe a "
+        "κ, or with the sphere's slow flow, which differs from it by the rod's reduction, "
+        "of order (1 − γ)κ. The reduced model and the paper's formulas describe a "
         "paraboloid: their T differs from a real pendulum's by the sphere's share."
     )
     return Budget(tuple(rows), float(gamma), verdict)
