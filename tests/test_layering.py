@@ -17,7 +17,7 @@ LAYERS = {
     **dict.fromkeys(("progress", "errata", "tracker"), 0),
     **dict.fromkeys(("simulation", "spectral"), 1),
     **dict.fromkeys(("theory", "multiscale", "slowflow", "surfaces"), 2),
-    **dict.fromkeys(("studies", "experiment", "explorer", "exercises", "lab"), 3),
+    **dict.fromkeys(("studies", "experiment", "explorer", "exercises", "lab", "static_frames"), 3),
     **dict.fromkeys(("plots", "tables", "widgets", "_raster", "lab_plots", "lab_report"), 4),
     **dict.fromkeys(("cli", "cli_analyse", "__main__"), 5),
 }
