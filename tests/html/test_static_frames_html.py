@@ -9,6 +9,7 @@ at their grid points. Screenshots of the section at 1280 px and 390 px go to
 
 from __future__ import annotations
 
+import concurrent.futures
 import functools
 import http.server
 import json
@@ -53,17 +54,27 @@ def server():
         thread.join(timeout=10)
 
 
-@pytest.fixture(scope="module")
-def browser():
+def _in_own_thread(fn):
+    """Run ``fn(browser)`` with a Chromium of its own, in a thread of its own.
+
+    Playwright's sync API refuses to start inside a running asyncio loop, which
+    another browser test of the same session (test_built_book's) keeps open in
+    the main thread; a new thread has none.
+    """
     if not (Path(CHROMIUM).is_file() and os.access(CHROMIUM, os.X_OK)):
         pytest.skip(f"no Chromium at {CHROMIUM}: install Debian's; never `playwright install`")
     sync_api = pytest.importorskip("playwright.sync_api", reason="pip install playwright")
-    with sync_api.sync_playwright() as pw:
-        chromium = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
-        try:
-            yield chromium
-        finally:
-            chromium.close()
+
+    def run():
+        with sync_api.sync_playwright() as pw:
+            chromium = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS)
+            try:
+                return fn(chromium)
+            finally:
+                chromium.close()
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=1) as pool:
+        return pool.submit(run).result(timeout=120)
 
 
 def _open(browser, server, width=1280):
@@ -110,7 +121,11 @@ def test_page_is_light():
     assert size < 3e6, f"{PAGE} weighs {size / 1e6:.2f} MB with its {len(files)} image files"
 
 
-def test_moving_the_control_swaps_frame_and_numbers(browser, server):
+def test_moving_the_control_swaps_frame_and_numbers(server):
+    _in_own_thread(functools.partial(_move_the_control, server=server))
+
+
+def _move_the_control(browser, server):
     page, context, outside, errors = _open(browser, server)
     try:
         box = page.locator("[data-frame-slider]")
@@ -145,13 +160,17 @@ def test_moving_the_control_swaps_frame_and_numbers(browser, server):
         context.close()
 
 
-def test_the_script_is_inert_elsewhere(browser, server):
+def test_the_script_is_inert_elsewhere(server):
+    _in_own_thread(functools.partial(_inert_elsewhere, server=server))
+
+
+def _inert_elsewhere(browser, server):
     context = browser.new_context()
     errors = []
     page = context.new_page()
     page.on("pageerror", lambda e: errors.append(str(e)))
     try:
-        page.goto(server + "index.html")
+        page.goto(server + "book/01_phenomenon.html", wait_until="load")
         page.add_script_tag(url=server + "_static/frame-slider.js")
         assert page.locator("[data-frame-slider]").count() == 0
         assert not errors, errors
