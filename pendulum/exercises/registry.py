@@ -595,7 +595,8 @@ def _ch2():
             AU,
             CODE,
             "The energy on the sphere",
-            "INTERFACES of the sphere model in chapter 7 and section 2 of this notebook",
+            "chapter 7, 'A paraboloid, not a sphere', and this notebook's "
+            "'Sphere against paraboloid'",
             Function(
                 e_sphere,
                 sphere_cases,
