@@ -132,18 +132,18 @@ def custom_answers():
     ks = np.array([0.01, 0.05])
     num = [pendulum.modulation(pendulum.simulate(k, 0.03, 0.06, t_max=6 * 720 / (k / 0.01))).period
            for k in ks]  # fmt: skip
-    out["5.6"] = {
+    out["5.8"] = {
         "kappa": ks,
         "numerics": np.array(num),
         "paper": np.array([multiscale.predict(k, 0.03, 0.06).period for k in ks]),
         "slowflow": np.array([slowflow.predict(k, 0.03, 0.06).period for k in ks]),
     }
     track = tracker.load_csv(ROOT / "book" / "data" / "synthetic_tracker.txt")
-    out["7.5"] = experiment.analyse(
+    out["7.6"] = experiment.analyse(
         track.t, track.x, track.y, length=1.0, g=9.81, rotate=math.radians(2.0), t_release=-1.5
     )
     rig = pendulum.Params(l=1.0, m=0.25, k=0.1 * 9.81 / 0.02, M_star=0.025)
-    out["7.6"] = {
+    out["7.7"] = {
         "paper": rig.seconds(multiscale.predict(rig.kappa, 0.05, 0.10).period),
         "slowflow": rig.seconds(slowflow.predict(rig.kappa, 0.05, 0.10).period),
     }
@@ -360,3 +360,54 @@ def test_departure_reference_on_a_real_run():
         t=np.linspace(0, 100, 1001), kappa=0.05, x0=0.05, y0=0.1, rate=2e-3, dt=0.1
     )
     assert math.isclose(ref(run, 0.1), 50.0)
+
+
+def test_derivation_exercise_references_match_the_package_steps():
+    """3.4, 5.4, 5.5, 7.4: the typed references are the package's derivation steps, and a
+    second route (the exact root, a root search) agrees."""
+    import sympy as sp
+    from scipy.optimize import brentq
+
+    from pendulum.theory import multiscale_derivation as msd
+    from pendulum.theory import normal_modes as nm
+    from pendulum.theory import slowflow_derivation as sfd
+
+    def ref(eid):
+        chk = exercises.get(eid).checker
+        return chk._sym(chk.reference), chk
+
+    # 3.4: the first-order slow root, and the naive mistake is the package's naive step
+    r37, c37 = ref("3.4")
+    assert sp.simplify(kinds._plain(nm.slow_root(1), c37.names, "") - r37) == 0
+    naive = kinds._plain(nm.naive_slow_root(1), c37.names, "")
+    assert sp.simplify(naive - c37._sym(c37.mistakes[0][0])) == 0
+    # ... and the exact small root of gamma kappa L^2 + (1 + (1 + gamma) kappa) L + 1 = 0
+    k, g = sp.symbols("kappa gamma", positive=True)
+    Bq = 1 + (1 + g) * k
+    exact = (-Bq + sp.sqrt(Bq**2 - 4 * g * k)) / (2 * g * k)
+    first = sp.series(exact, k, 0, 2).removeO()
+    assert sp.simplify(kinds._plain(first, c37.names, "") - r37) == 0
+    # 5.4: the side line's first-order denominator
+    r59, c59 = ref("5.4")
+    d = kinds._plain(msd.side_line_denominator("x")["first_order"], c59.names, "")
+    assert sp.simplify(d - r59) == 0
+    # 5.5: the pole by a root search on the package's denominator, and depth_pole
+    a_, b_, k_ = sp.symbols("a b kappa")
+    f = sp.lambdify(a_, r59.subs({b_: 2 * a_, k_: 0.01}))
+    a_root = brentq(f, 0.01, 0.5)
+    value = float(exercises.get("5.5").checker.value)
+    assert math.isclose(a_root, value, rel_tol=1e-9)
+    assert math.isclose(float(msd.depth_pole(2).subs(msd.kappa, 0.01)), value, rel_tol=1e-12)
+    # 7.4: (dp/dt)^2 on the release level, the package's cubic with its roots p1, p2
+    r79, c79 = ref("7.4")
+    pv = sfd.p_velocity_squared()
+    assert sp.simplify(kinds._plain(pv, c79.names, "") - r79) == 0
+    # ... and (dH/dpsi)^2 along a level, at a point: H(p, psi) = 2 delta p0 fixes cos(psi)
+    H = sfd.hamiltonian_p_psi()
+    vals = {sfd.delta: 0.004, sfd.N: 0.05, sfd.p: 0.02}
+    psi0 = 1.1
+    p0_val = float((H.subs(vals).subs(sfd.psi, psi0)) / (2 * 0.004))
+    dH = float(sp.diff(H, sfd.psi).subs(vals).subs(sfd.psi, psi0))
+    here = {sp.Symbol("delta"): 0.004, sp.Symbol("N"): 0.05, sp.Symbol("p"): 0.02,
+            sp.Symbol("p_0"): p0_val}  # fmt: skip
+    assert math.isclose(float(r79.subs(here)), dH**2, rel_tol=1e-9)

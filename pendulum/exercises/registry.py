@@ -762,7 +762,7 @@ def _ch3():
             mistakes=(("B", "κ²/κ"),),
         ),  # fmt: skip
         _ex(
-            "3.4",
+            "3.5",
             3,
             HS,
             NUM,
@@ -792,7 +792,7 @@ def _ch3():
             mistakes=((2 * math.pi / math.sqrt(G), "along the rod"),),
         ),  # fmt: skip
         _ex(
-            "3.5",
+            "3.6",
             3,
             FY,
             CODE,
@@ -814,7 +814,7 @@ def _ch3():
             mistakes=((100 * err, "per cent"), (0.018, "estimate")),
         ),  # fmt: skip
         _ex(
-            "3.6",
+            "3.7",
             3,
             AU,
             MC,
@@ -1314,7 +1314,7 @@ def _ch5():
             mistakes=((others[0], "different motion"), ((0.04, 0.08), "release amplitudes")),
         ),  # fmt: skip
         _ex(
-            "5.4",
+            "5.6",
             5,
             FY,
             CODE,
@@ -1341,7 +1341,7 @@ def _ch5():
             mistakes=((T_num / 2, "upward"),),
         ),  # fmt: skip
         _ex(
-            "5.5",
+            "5.7",
             5,
             FY,
             CODE,
@@ -1374,7 +1374,7 @@ def _ch5():
             mistakes=((lambda k, a, b: paper_period(k, a, b) / 2, "4π"),),
         ),  # fmt: skip
         _ex(
-            "5.6",
+            "5.8",
             5,
             AU,
             CODE,
@@ -1407,7 +1407,7 @@ def _ch5():
             ),
         ),  # fmt: skip
         _ex(
-            "5.7",
+            "5.9",
             5,
             AU,
             CODE,
@@ -1434,7 +1434,7 @@ def _ch5():
             mistakes=((fail_smallest, "largest"), (fail_no_nan, "NaN")),
         ),  # fmt: skip
         _ex(
-            "5.8",
+            "5.10",
             5,
             AU,
             MC,
@@ -1785,7 +1785,7 @@ def _ch7():
             ),
         ),  # fmt: skip
         _ex(
-            "7.4",
+            "7.5",
             7,
             HS,
             CODE,
@@ -1814,7 +1814,7 @@ def _ch7():
             mistakes=((lambda m, l, hm, d, g=9.81: m * g / (hm / d * l), "weight"),),
         ),  # fmt: skip
         _ex(
-            "7.5",
+            "7.6",
             7,
             FY,
             CODE,
@@ -1847,7 +1847,7 @@ def _ch7():
             ),  # fmt: skip
         ),  # fmt: skip
         _ex(
-            "7.6",
+            "7.7",
             7,
             FY,
             CODE,
@@ -1861,7 +1861,7 @@ def _ch7():
             mistakes=(({"paper": 135.1, "slowflow": 133.2}, "dimensionless"),),
         ),  # fmt: skip
         _ex(
-            "7.8",
+            "7.9",
             7,
             AU,
             CODE,
@@ -1890,7 +1890,7 @@ def _ch7():
             mistakes=((lambda mod, a, b: 4 * mod.delta_sigma - (a**2 - b**2), "2κ"),),
         ),  # fmt: skip
         _ex(
-            "7.7",
+            "7.8",
             7,
             HS,
             MC,
@@ -2100,4 +2100,165 @@ def _ch8():
     ]
 
 
-EXERCISES = [*_ch1(), *_ch2(), *_ch3(), *_ch4(), *_ch5(), *_ch6(), *_ch7(), *_ch8()]
+# ======================= the shown derivations (chapters 3, 5 and 7: in-page, before the notebooks)
+# Each asks for one step of a derivation the chapter shows. The references are closed forms
+# typed from the by-hand derivation; tests/test_exercises.py checks each against the
+# package's step functions (pendulum.theory.normal_modes, multiscale_derivation,
+# slowflow_derivation) and against a second route (the exact root, a root search).
+def _named(text, names):
+    """``text`` as SymPy with ``names`` as plain symbols (so ``gamma``, ``N`` are not functions)."""
+    import sympy as sp
+
+    return sp.sympify(text, locals={n: sp.Symbol(n) for n in names})
+
+
+_ABK, _PN = ("a", "b", "kappa"), ("p", "p_0", "N", "delta")
+
+
+def _derivations():
+    a_pole = math.sqrt(4 * 0.01 / 7)  # 2 b^2 - a^2 - 4 kappa = 0 on b = 2a, kappa = 0.01
+    return [
+        _ex(
+            "3.4",
+            3,
+            FY,
+            SYM,
+            "The rod's mass cancels",
+            "chapter 3, 'Why the rod's mass drops out of the slow root'",
+            Symbolic(
+                "-(1 - kappa)",
+                ("kappa", "gamma"),
+                "the slow root Λ = λ²/ω_y² to first order in κ, an expression in κ (and γ)",
+                mistakes=[
+                    (
+                        "-1 + (1 + gamma)*kappa",
+                        "this is the naive root −C/B alone: add the next term −AC²/B³, "
+                        "which is also of first order in κ.",
+                    ),
+                    (
+                        "1 - kappa",
+                        "this is ω_x², with the wrong sign: Λ = λ²/ω_y² = −ω², negative.",
+                    ),
+                    (
+                        "-1 + (1 + 2*gamma)*kappa",
+                        "the next term −AC²/B³ enters with a minus sign: it subtracts γκ.",
+                    ),
+                ],
+            ),  # fmt: skip
+            CH[3],
+            label="ex-red-cancel",
+            minutes=15,
+            solution=lambda: _named("kappa - 1", ("kappa", "gamma")),
+            catches="the naive root −C/B with its γ; ω² for Λ = −ω²; the correction's sign",
+            mistakes=(
+                (lambda: _named("-1 + (1 + gamma)*kappa", ("kappa", "gamma")), "naive root"),
+                (lambda: _named("1 - kappa", ("kappa", "gamma")), "wrong sign"),
+            ),
+        ),  # fmt: skip
+        _ex(
+            "5.4",
+            5,
+            FY,
+            SYM,
+            "The side line's small denominator",
+            "chapter 5, 'The ordering assumption, and where the side line's formula has a pole'",
+            Symbolic(
+                "(2*b**2 - a**2 - 4*kappa)/2",
+                ("a", "b", "kappa"),
+                "the denominator D = 1 − κ − ν² at ν = 2σ_y − σ_x, to first order in "
+                "κ, a², b²: an expression in a, b, κ",
+                mistakes=[
+                    (
+                        "2*b**2 - a**2 - 4*kappa",
+                        "this is twice D: ν² ≈ 1 + κ + a²/2 − b², so check the factor 1/2.",
+                    ),
+                    (
+                        "(a**2 - 2*b**2 + 4*kappa)/2",
+                        "this is −D: the denominator is 1 − κ − ν², not ν² − (1 − κ).",
+                    ),
+                    (
+                        "(2*b**2 - a**2 - 2*kappa)/2",
+                        "the stiffness of x is 1 − κ, not 1: keep its −κ as well as the κ of ν².",
+                    ),
+                ],
+            ),  # fmt: skip
+            CH[5],
+            label="ex-ms-denominator",
+            minutes=15,
+            solution=lambda: _named("(2*b**2 - a**2 - 4*kappa)/2", _ABK),
+            catches="the factor 1/2; the sign of 1 − κ − ν²; the stiffness 1 for 1 − κ",
+            mistakes=(
+                (lambda: _named("2*b**2 - a**2 - 4*kappa", _ABK), "twice D"),
+                (lambda: _named("(a**2 - 2*b**2 + 4*kappa)/2", _ABK), "−D"),
+            ),
+        ),  # fmt: skip
+        _ex(
+            "5.5",
+            5,
+            HS,
+            NUM,
+            "Where the depth formula has its pole",
+            "chapter 5, 'The ordering assumption, and where the side line's formula has a pole'",
+            Numeric(
+                a_pole,
+                0.002,
+                "one number: the amplitude a (dimensionless) where D = 0 on b = 2a",
+                mistakes=[
+                    (4 * 0.01 / 7, "this is a²: take the square root."),
+                    (2 * a_pole, "this is b = 2a at the pole; give a."),
+                    (math.sqrt(4 * 0.01 / 3), "with b = 2a, 2b² = 8a², not 4a²."),
+                    (math.sqrt(2 * 0.01 / 7), "D = 0 means 7a² = 4κ: check the factor of κ."),
+                ],
+                mistake_rtol=0.002,
+            ),  # fmt: skip
+            CH[5],
+            label="ex-ms-pole",
+            minutes=5,
+            solution=a_pole,
+            catches="a² for a; b for a; 2b² read as b²; the factor of κ",
+            mistakes=((4 * 0.01 / 7, "a²"), (2 * a_pole, "b = 2a")),
+        ),  # fmt: skip
+        _ex(
+            "7.4",
+            7,
+            AU,
+            SYM,
+            "The slow flow on the release level",
+            "chapter 7, 'Deriving the slow flow: averaging, step by step'",
+            Symbolic(
+                "2*delta*(p - p_0)*(p*(N - p) - 2*delta*(p - p_0))",
+                ("p", "p_0", "N", "delta"),
+                "(dp/dt)² on the level H = 2δp₀, an expression in p, p_0, N, δ",
+                mistakes=[
+                    (
+                        "delta*(p - p_0)*(p*(N - p) - 2*delta*(p - p_0))",
+                        "this is half the expected cubic: dp/dt = −∂H/∂ψ = −½p(N − p) sin ψ; "
+                        "square it with sin²ψ = u(2 − u), u = 1 − cos ψ.",
+                    ),
+                    (
+                        "2*delta*(p - p_0)*(p*(N - p) + 2*delta*(p - p_0))",
+                        "sin²ψ = 1 − cos²ψ = u(2 − u) with u = 1 − cos ψ: the u² term enters "
+                        "with a minus sign.",
+                    ),
+                    (
+                        "2*delta*(p - p_0)*p*(N - p)",
+                        "this takes sin²ψ ≈ 2u with u = 1 − cos ψ; exactly, sin²ψ = u(2 − u): "
+                        "keep the −u².",
+                    ),
+                ],
+            ),  # fmt: skip
+            CH[7],
+            label="ex-bey-level",
+            minutes=20,
+            solution=lambda: _named("2*delta*(p - p_0)*(p*(N - p) - 2*delta*(p - p_0))", _PN),
+            catches="half of ṗ²; the sign of the u² term; sin²ψ ≈ 2u",
+            mistakes=(
+                (lambda: _named("delta*(p - p_0)*(p*(N - p) - 2*delta*(p - p_0))", _PN), "half"),
+                (lambda: _named("2*delta*(p - p_0)*p*(N - p)", _PN), "keep the −u²"),
+            ),
+        ),  # fmt: skip
+    ]
+
+
+EXERCISES = [*_ch1(), *_ch2(), *_ch3(), *_ch4(), *_ch5(), *_ch6(), *_ch7(), *_ch8(),
+             *_derivations()]  # fmt: skip
