@@ -38,23 +38,11 @@ from __future__ import annotations
 
 import importlib
 
-from .theory.multiscale_formulas import (  # noqa: F401 (re-exported, see __all__)
-    SIGMA_FORMS,
-    NoPhysicalRoot,
-    amplitude_roots,
-    amplitudes,
-    delta_sigma,
-    period,
-    predict,
-    predict_from_amplitudes,
-    sigma_x,
-    sigma_y,
-    theory_trajectory,
-    trajectory,
-    validity,
-    zeta_x,
-    zeta_y,
-)
+from .theory import multiscale_formulas as _formulas
+
+# The numbers, re-exported under their own names (no SymPy): the formulas module's
+# __all__ is the one list of them.
+globals().update({name: getattr(_formulas, name) for name in _formulas.__all__})
 
 #: Names that load SymPy on first use, by the module that holds them.
 _SYMBOLIC_MODULES = (
@@ -130,23 +118,7 @@ _PRINTED = (
     "paper_release_equations",
     "paper_modulation_depths",
 )
-_NUMBERS = (
-    "NoPhysicalRoot",
-    "SIGMA_FORMS",
-    "sigma_x",
-    "sigma_y",
-    "delta_sigma",
-    "period",
-    "zeta_x",
-    "zeta_y",
-    "amplitudes",
-    "amplitude_roots",
-    "trajectory",
-    "predict",
-    "predict_from_amplitudes",
-    "validity",
-    "theory_trajectory",
-)
+_NUMBERS = tuple(_formulas.__all__)
 
 __all__ = [*_SYMBOLS, *_STEPS, *_PRINTED, *_NUMBERS]
 
