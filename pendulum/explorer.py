@@ -49,6 +49,7 @@ __all__ = [
     "MAX_T_SPAN",
     "MIN_T_SPAN",
     "FALLBACK_PERIOD",
+    "NO_MODULATION",
     "BEST_PREDICTION",
     "Prediction",
     "ExplorerResult",
@@ -74,6 +75,8 @@ MAX_T_SPAN = {"linear": 30000.0, "reduced": 30000.0, "exact": 8000.0}
 MIN_T_SPAN = 300.0
 #: Unit of the time span when no modulation period exists (κ = 0).
 FALLBACK_PERIOD = 1000.0
+#: How :attr:`ExplorerResult.reference` begins when no theory predicts a modulation.
+NO_MODULATION = "no modulation predicted"
 #: The theories whose period is the unit of the time span, best first.
 BEST_PREDICTION = ("slowflow", "multiscale")
 
@@ -180,6 +183,11 @@ class ExplorerResult:
     notes: list[str] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
 
+    @property
+    def modulated(self) -> bool:
+        """Whether ``t_reference`` is a predicted modulation period (not κ = 0's time unit)."""
+        return not self.reference.startswith(NO_MODULATION)
+
     def seconds(self, t: float | None) -> float | None:
         """Dimensionless time ``t`` in seconds (``t·sqrt(l/g)``), or None."""
         if t is None or self.time_unit is None:
@@ -250,7 +258,7 @@ def _reference(predictions: dict[str, Prediction], kappa: float) -> tuple[float,
     ref = reference_period(None, kappa)
     if ref is not None:
         return ref, "linear normal modes"
-    return FALLBACK_PERIOD, f"no modulation predicted: a unit of {FALLBACK_PERIOD:g}"
+    return FALLBACK_PERIOD, f"{NO_MODULATION}: a unit of {FALLBACK_PERIOD:g}"
 
 
 def compute(

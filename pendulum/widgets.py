@@ -73,6 +73,12 @@ _C_X, _C_Y = COMPONENT_COLORS["x"], COMPONENT_COLORS["y"]
 _C_ENV, _C_MS, _C_SF = (SOURCE_COLORS[k] for k in ("numerics", "multiscale", "slowflow"))
 
 
+#: The Explorer's time axes: in units of the predicted modulation period, or of a time unit
+#: τ when none is predicted (κ = 0).
+_TIME_LABEL = "t / T   (T: predicted modulation period, see title)"
+_TIME_LABEL_UNMODULATED = "t / τ   (τ: a time unit, see title)"
+
+
 def _lighten(colour: str, f: float) -> tuple[float, float, float]:
     """``colour`` mixed with white, a fraction ``f`` of white."""
     r, g, b = to_rgb(colour)
@@ -164,10 +170,14 @@ def _power_of_ten(v, pos=None) -> str:
     return "10" + str(int(round(e))).translate(_SUPERSCRIPT)
 
 
+#: Below this, a readout number is round-off (e.g. Δσ = σ_y − σ_x of two equal lines at κ = 0).
+_ROUND_OFF = 1e-12
+
+
 def _fmt(v, digits=4, signed=False) -> str:
     if v is None:
         return "—"
-    if v == 0:
+    if abs(v) < _ROUND_OFF:
         return "0"
     s = f"{v:+.{digits}g}" if signed else f"{v:.{digits}g}"
     return s.replace("-", "−")
@@ -582,7 +592,7 @@ class Explorer:
             (L[key + "_lo"],) = ax.plot([], [], lw=2.2, color=_C_ENV)
             (L[key + "_ms_hi"],) = ax.plot([], [], lw=1.8, ls="--", color=_C_MS)
             (L[key + "_ms_lo"],) = ax.plot([], [], lw=1.8, ls="--", color=_C_MS)
-            ax.set_xlabel("t / T   (T: predicted modulation period, see title)", fontsize=_FONT)
+            ax.set_xlabel(_TIME_LABEL, fontsize=_FONT)
             L[key + "_ylabel"] = ax.set_ylabel(f"{key} / {key}₀", fontsize=_FONT)
             L[key + "_title"] = ax.text(
                 0, 1.025, "", transform=ax.transAxes, fontsize=_FONT, va="bottom"
@@ -606,8 +616,8 @@ class Explorer:
             data += [ln, tx]
         data += [L["sp_ms"], L["sp_sf"], L["sp_legend"], self.suptitle]
 
-        def limits(ax):
-            return lambda: (ax.get_xlim(), ax.get_ylim())
+        def limits(ax):  # the axis labels change too (x / x₀ or x / l; t / T or t / τ)
+            return lambda: (ax.get_xlim(), ax.get_ylim(), ax.get_xlabel(), ax.get_ylabel())
 
         xy_texts = L["xy_legend"].get_texts()
         self._layers = _LayeredFigure(
@@ -755,12 +765,14 @@ class Explorer:
         extra = f", damping β = {inp['damping']:g}" if inp["damping"] else ""
         secs = res.seconds(unit)
         # a dimensionless T is never set equal to seconds: "T = 703.8 (224.7 s at l = 1 m)"
-        self.suptitle.set_text(
-            f"{name}, κ = {inp['kappa']:g}, x₀ = {inp['x0']:.4g}, "
-            f"y₀ = {inp['y0']:.4g}{extra}   ·   T = {unit:.4g}"
-            + (f" ({secs:.4g} s at l = {inp['length']:g} m)" if secs else "")
-            + f", from {res.reference}"
-        )
+        in_s = f" ({secs:.4g} s at l = {inp['length']:g} m)" if secs else ""
+        head = f"{name}, κ = {inp['kappa']:g}, x₀ = {inp['x0']:.4g}, y₀ = {inp['y0']:.4g}{extra}"
+        if res.modulated:
+            self.suptitle.set_text(f"{head}   ·   T = {unit:.4g}{in_s}, from {res.reference}")
+        else:  # κ = 0: the time axis is in a unit, not in a period that does not exist
+            self.suptitle.set_text(f"{head}   ·   no modulation predicted; τ = {unit:.4g}{in_s}")
+        for key in ("x", "y"):
+            A[key].set_xlabel(_TIME_LABEL if res.modulated else _TIME_LABEL_UNMODULATED)
 
     def _message_html(self, res: ExplorerResult) -> str:
         parts = []
@@ -847,10 +859,16 @@ def readout_html(res: ExplorerResult) -> str:
     if res.trajectory is not None:
         secs = res.seconds(res.t_span)
         span = f"; simulated t = 0 … {res.t_span:.5g}" + (f" ({_fmt(secs)} s)" if secs else "")
-        span += (
-            f" = {res.inputs['periods']:g} T, T = {res.t_reference:.4g} "
-            f"(from {html.escape(res.reference)})"
-        )
+        if res.modulated:
+            span += (
+                f" = {res.inputs['periods']:g} T, T = {res.t_reference:.4g} "
+                f"(from {html.escape(res.reference)})"
+            )
+        else:  # κ = 0: a time unit, not a period
+            span += (
+                f" = {res.inputs['periods']:g} τ, τ = {res.t_reference:.4g} "
+                "(a time unit: no modulation predicted)"
+            )
     return (
         "<div style='font-size:16px'>"
         f"<table style='border-collapse:collapse' class='pendulum-table'><tr><th></th>{th}</tr>"

@@ -17,7 +17,7 @@ ipywidgets = pytest.importorskip("ipywidgets")
 
 import pendulum  # noqa: E402
 from pendulum import widgets  # noqa: E402
-from pendulum.explorer import compute  # noqa: E402
+from pendulum.explorer import FALLBACK_PERIOD, compute  # noqa: E402
 from pendulum.widgets import Explorer  # noqa: E402
 
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -148,6 +148,29 @@ def test_seconds_are_shown_on_a_rigid_support():
     t = ex.result.t_span
     assert ex.result.seconds(t) == pytest.approx(t * math.sqrt(1.0 / 9.81))
     assert f"({ex.result.seconds(t):.4g} s)" in ex.readout.value.replace("−", "-")
+
+
+def test_rigid_support_says_no_modulation_and_redraws_the_time_axes():
+    """κ = 0: no period is predicted, so the title and the time axes name a unit τ, not T;
+    the cached panels are redrawn when their labels change, and match a full draw."""
+    ex = Explorer(kappa=0.0, alpha=0.03, ratio=2.0, periods=1.0)
+    assert not ex.result.modulated and ex.result.t_reference == FALLBACK_PERIOD
+    title = ex.suptitle.get_text()
+    assert "no modulation predicted; τ = 1000" in title and "T =" not in title
+    assert all(ex.axes[k].get_xlabel().startswith("t / τ") for k in ("x", "y"))
+    assert "= 1 τ, τ = 1000 (a time unit: no modulation predicted)" in ex.readout.value
+    # the numerics' Δσ of two equal lines is round-off; the readout shows 0, not 1e−16
+    assert abs(ex.values["delta_sigma_numerics"]) < 1e-12
+    assert "e−1" not in ex.readout.value and "e-1" not in ex.readout.value
+    ex.set(kappa=0.002)
+    assert ex.result.modulated and "T = " in ex.suptitle.get_text()
+    assert all(ex.axes[k].get_xlabel().startswith("t / T") for k in ("x", "y"))
+    ex.set(kappa=0.0)
+    fast = np.asarray(_decode(ex.png()), dtype=int)
+    buf = io.BytesIO()
+    ex.figure.savefig(buf, format="png")
+    full = np.asarray(_decode(buf.getvalue()), dtype=int)
+    assert (np.abs(fast - full).sum(axis=-1) > 60).mean() < 2e-4
 
 
 def test_readout_shows_the_slow_flow(ex):
