@@ -87,6 +87,8 @@ sphinx:
     mathjax_path: mathjax/tex-chtml.js
     html_css_files:
       - pendulum-book.css # pendulum.tables boxes that scroll sideways on a phone; phone wrapping
+    html_js_files:
+      - frame-slider.js # the static sliders of pendulum.static_frames (inert on other pages)
     nb_ipywidgets_js:
       widgets-setup.js: {} # font path and MathJax 3 shim for the manager (see the file)
       requirejs/require.js: {}

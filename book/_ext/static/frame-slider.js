@@ -1,16 +1,18 @@
-// The book's static frame slider (pendulum.static_frames.slider_html): an
-// <input type=range> that swaps precomputed images and numbers, with no kernel and
-// no request (the frames are data: URIs in the page). Inert on pages without a
+// The book's static frame slider (pendulum.static_frames.slider_html): one
+// <input type=range> per control, swapping precomputed images and numbers with no
+// kernel and no request (the frames are data: URIs in the page). With several
+// controls the frames are in row-major order, the first control varying slowest.
+// Loaded on every page (_config.yml: html_js_files); inert on pages without a
 // [data-frame-slider] element, and safe to load more than once.
 (function () {
   function setup(box) {
     if (box.dataset.frameSliderReady) return;
     var data = box.querySelector("script.frame-slider-data");
-    var input = box.querySelector("input[type=range]");
+    var inputs = box.querySelectorAll("input[type=range]");
+    var outputs = box.querySelectorAll(".frame-slider-value");
     var img = box.querySelector("img.frame-slider-image");
-    var value = box.querySelector(".frame-slider-value");
     var readout = box.querySelector(".frame-slider-readout");
-    if (!data || !input || !img) return;
+    if (!data || !inputs.length || !img) return;
     var frames;
     try {
       frames = JSON.parse(data.textContent);
@@ -18,18 +20,31 @@
       return;
     }
     box.dataset.frameSliderReady = "1";
-    var label = input.getAttribute("aria-label") || "";
+    function index() {
+      var i = 0;
+      for (var k = 0; k < inputs.length; k++) {
+        var n = (parseInt(inputs[k].max, 10) || 0) + 1;
+        var v = Math.max(0, Math.min(n - 1, parseInt(inputs[k].value, 10) || 0));
+        i = i * n + v;
+      }
+      return i;
+    }
     function show() {
-      var f = frames[Math.max(0, Math.min(frames.length - 1, parseInt(input.value, 10) || 0))];
+      var f = frames[index()];
       if (!f) return;
       img.src = f.src;
       img.alt = f.alt;
-      if (value) value.textContent = f.value;
       if (readout) readout.innerHTML = f.readout;
-      input.setAttribute("aria-valuetext", label + " = " + f.value);
+      for (var k = 0; k < inputs.length; k++) {
+        var at = f.at ? f.at[k] : f.value;
+        if (outputs[k]) outputs[k].textContent = at;
+        inputs[k].setAttribute("aria-valuetext", (inputs[k].getAttribute("aria-label") || "") + " = " + at);
+      }
     }
-    input.addEventListener("input", show);
-    input.addEventListener("change", show);
+    for (var k = 0; k < inputs.length; k++) {
+      inputs[k].addEventListener("input", show);
+      inputs[k].addEventListener("change", show);
+    }
   }
   function all() {
     var boxes = document.querySelectorAll("[data-frame-slider]");
