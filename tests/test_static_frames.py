@@ -172,6 +172,7 @@ def test_explorer_frames_are_row_major_and_restore_the_widget(explorer, explorer
 
 
 @pytest.mark.simulates
+@pytest.mark.scipy_slow  # its fixture records 15 Explorer frames: minutes on scipy
 @pytest.mark.parametrize("at", [(0.01, 0.1), (0.05, 0.03), (0.1, 0.01)])
 def test_explorer_frame_matches_a_fresh_run(explorer_frames, at):
     """T and ζ_x of the frame against a new simulation, and against the order-2 slow flow."""
@@ -196,6 +197,7 @@ def test_explorer_frame_matches_a_fresh_run(explorer_frames, at):
 
 
 @pytest.mark.simulates
+@pytest.mark.scipy_slow  # its fixture records 15 Explorer frames: minutes on scipy
 def test_explorer_frame_at_kappa_zero_is_an_unmodulated_line(explorer_frames):
     """κ = 0: a fresh run keeps its plane (y = 2x at all times) and has no modulation."""
     f = explorer_frames.frame(kappa=0.0, alpha=0.03)
@@ -265,6 +267,7 @@ def test_validity_grid_is_the_maps_rows():
 
 
 @pytest.mark.simulates
+@pytest.mark.scipy_slow  # its fixture computes a 48-point map and 60 cut points
 @pytest.mark.parametrize("index", [0, 2, 5])
 def test_validity_frame_matches_fresh_runs(validity_frames, index):
     """The cut's errors at its ends against new simulations and the theories' own periods."""
