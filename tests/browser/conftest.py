@@ -9,6 +9,7 @@ is never needed. Without either, the tests skip and say how to install them.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import signal
@@ -40,11 +41,11 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def _voila_command(port: int) -> list[str]:
+def _voila_command(port: int, args: list[str]) -> list[str]:
     exe = Path(sys.executable).with_name("voila")
     base = [str(exe)] if exe.exists() else [sys.executable, "-m", "voila"]
     return base + [
-        NOTEBOOK,
+        *args,
         "--no-browser",
         f"--port={port}",
         "--Voila.ip=127.0.0.1",
@@ -85,15 +86,20 @@ def playwright_chromium():
         browser.close()
 
 
-@pytest.fixture(scope="session")
-def voila_url(playwright_chromium):
-    """URL of `voila book/explore.ipynb` served on 127.0.0.1 at a free port."""
+@contextlib.contextmanager
+def voila_server(args: list[str], cwd: Path, log_name: str):
+    """``voila ARGS`` on 127.0.0.1 at a free port, run in ``cwd``; yields its URL.
+
+    The server's output goes to ``_build/browser/<log_name>``; the server and its
+    kernels (its own process group) are stopped on exit.
+    """
     SHOTS.mkdir(parents=True, exist_ok=True)
     port = _free_port()
-    log = open(SHOTS / "voila.log", "w")  # noqa: SIM115 - closed below
+    log_path = SHOTS / log_name
+    log = open(log_path, "w")  # noqa: SIM115 - closed below
     proc = subprocess.Popen(
-        _voila_command(port),
-        cwd=REPO,
+        _voila_command(port, args),
+        cwd=cwd,
         stdout=log,
         stderr=subprocess.STDOUT,
         start_new_session=True,  # its own process group, so its kernels stop with it
@@ -106,8 +112,8 @@ def voila_url(playwright_chromium):
             if proc.poll() is not None:
                 log.flush()
                 pytest.fail(
-                    f"voila exited with code {proc.returncode}; see {SHOTS / 'voila.log'}:\n"
-                    + (SHOTS / "voila.log").read_text()[-3000:]
+                    f"voila exited with code {proc.returncode}; see {log_path}:\n"
+                    + log_path.read_text()[-3000:]
                 )
             try:
                 with urllib.request.urlopen(url + "voila/static/", timeout=2):
@@ -122,6 +128,26 @@ def voila_url(playwright_chromium):
     finally:
         _stop(proc)
         log.close()
+
+
+@pytest.fixture(scope="session")
+def voila_url(playwright_chromium):
+    """URL of `voila book/explore.ipynb` served on 127.0.0.1 at a free port."""
+    with voila_server([NOTEBOOK], REPO, "voila.log") as url:
+        yield url
+
+
+def drag(page, slider, fraction: float) -> None:
+    """Drag the handle of an ipywidgets slider (a locator) by ``fraction`` of its track."""
+    handle = slider.locator(".noUi-handle")
+    handle.scroll_into_view_if_needed()
+    box, track = handle.bounding_box(), slider.locator(".noUi-target").bounding_box()
+    assert box and track, "the slider has no handle or track on the page"
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + fraction * track["width"], y, steps=8)
+    page.mouse.up()
 
 
 @pytest.fixture

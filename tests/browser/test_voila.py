@@ -12,7 +12,7 @@ import re
 
 import pytest
 
-from .conftest import SHOTS
+from .conftest import SHOTS, drag
 
 pytestmark = pytest.mark.browser
 
@@ -60,16 +60,7 @@ def test_moving_the_kappa_slider_updates_T_and_the_figure(page, voila_url):
     assert before["src"], "the figure has no image source"
 
     # drag the κ handle to the right with the mouse
-    handle = page.locator(".pendulum-kappa .noUi-handle")
-    handle.scroll_into_view_if_needed()
-    box = handle.bounding_box()
-    track = page.locator(".pendulum-kappa .noUi-target").bounding_box()
-    assert box and track
-    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
-    page.mouse.move(x, y)
-    page.mouse.down()
-    page.mouse.move(x + 0.25 * track["width"], y, steps=8)
-    page.mouse.up()
+    drag(page, page.locator(".pendulum-kappa"), 0.25)
 
     _changed(page, before["T"])
     page.wait_for_function(

@@ -10,17 +10,9 @@ figure and the numbers change, with no error message. Screenshots go to
 
 from __future__ import annotations
 
-import os
-import subprocess
-import sys
-import time
-import urllib.error
-import urllib.request
-from pathlib import Path
-
 import pytest
 
-from .conftest import REPO, SHOTS, _free_port, _stop
+from .conftest import REPO, SHOTS, drag, voila_server
 
 pytestmark = pytest.mark.browser
 
@@ -63,45 +55,8 @@ def chapter_server(playwright_chromium, tmp_path_factory):
         nb.cells = [nbformat.v4.new_code_cell(_live_cell(chapter))]
         nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3"}
         nbformat.write(nb, root / f"{chapter}.ipynb")
-    SHOTS.mkdir(parents=True, exist_ok=True)
-    port = _free_port()
-    exe = Path(sys.executable).with_name("voila")
-    base = [str(exe)] if exe.exists() else [sys.executable, "-m", "voila"]
-    cmd = base + [
-        "--no-browser",
-        f"--port={port}",
-        "--Voila.ip=127.0.0.1",
-        "--Voila.port_retries=0",
-    ]
-    log = open(SHOTS / "voila_chapters.log", "w")  # noqa: SIM115 - closed below
-    proc = subprocess.Popen(
-        cmd,
-        cwd=root,
-        stdout=log,
-        stderr=subprocess.STDOUT,
-        start_new_session=True,
-        env={**os.environ, "PYTHONUNBUFFERED": "1"},
-    )
-    url = f"http://127.0.0.1:{port}/"
-    try:
-        deadline = time.monotonic() + 90
-        while True:
-            if proc.poll() is not None:
-                log.flush()
-                pytest.fail(f"voila exited with code {proc.returncode}; see {log.name}")
-            try:
-                with urllib.request.urlopen(url, timeout=2):
-                    break
-            except urllib.error.HTTPError:
-                break
-            except (urllib.error.URLError, OSError):
-                if time.monotonic() > deadline:
-                    pytest.fail(f"voila did not start on {url} within 90 s")
-                time.sleep(0.5)
+    with voila_server([], root, "voila_chapters.log") as url:  # serves the folder
         yield url
-    finally:
-        _stop(proc)
-        log.close()
 
 
 def _text(page) -> str:
@@ -128,15 +83,7 @@ def test_live_widget_of_the_chapter_responds(page, chapter_server, chapter):
     before_src, before_text = image.get_attribute("src"), _text(page)
     readout = slider.locator(".widget-readout").inner_text()
 
-    handle = slider.locator(".noUi-handle")
-    handle.scroll_into_view_if_needed()
-    box, track = handle.bounding_box(), slider.locator(".noUi-target").bounding_box()
-    assert box and track
-    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
-    page.mouse.move(x, y)
-    page.mouse.down()
-    page.mouse.move(x + 0.2 * track["width"], y, steps=8)
-    page.mouse.up()
+    drag(page, slider, 0.2)
 
     page.wait_for_function(
         "([old]) => { const i = document.querySelector('.widget-image');"
