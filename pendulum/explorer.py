@@ -75,8 +75,8 @@ MAX_T_SPAN = {"linear": 30000.0, "reduced": 30000.0, "exact": 8000.0}
 MIN_T_SPAN = 300.0
 #: Unit of the time span when no modulation period exists (κ = 0).
 FALLBACK_PERIOD = 1000.0
-#: How :attr:`ExplorerResult.reference` begins when no theory predicts a modulation.
-NO_MODULATION = "no modulation predicted"
+#: :attr:`ExplorerResult.reference` when no theory predicts a modulation (κ = 0).
+NO_MODULATION = f"no modulation predicted: a unit of {FALLBACK_PERIOD:g}"
 #: The theories whose period is the unit of the time span, best first.
 BEST_PREDICTION = ("slowflow", "multiscale")
 
@@ -186,7 +186,7 @@ class ExplorerResult:
     @property
     def modulated(self) -> bool:
         """Whether ``t_reference`` is a predicted modulation period (not κ = 0's time unit)."""
-        return not self.reference.startswith(NO_MODULATION)
+        return self.reference != NO_MODULATION
 
     def seconds(self, t: float | None) -> float | None:
         """Dimensionless time ``t`` in seconds (``t·sqrt(l/g)``), or None."""
@@ -258,7 +258,7 @@ def _reference(predictions: dict[str, Prediction], kappa: float) -> tuple[float,
     ref = reference_period(None, kappa)
     if ref is not None:
         return ref, "linear normal modes"
-    return FALLBACK_PERIOD, f"{NO_MODULATION}: a unit of {FALLBACK_PERIOD:g}"
+    return FALLBACK_PERIOD, NO_MODULATION
 
 
 def compute(

@@ -34,7 +34,7 @@ import numpy as np
 __all__ = [
     "NORMAL_MODE_KAPPAS",
     "EXPLORER_GRID",
-    "EXPLORER_COLOURS",
+    "COLOURS",
     "VALIDITY_ALPHAS",
     "MAX_FRAMES",
     "Frame",
@@ -53,8 +53,8 @@ NORMAL_MODE_KAPPAS = (0.01, 0.02, 0.03, 0.05, 0.07, 0.1, 0.125, 0.15, 0.175, 0.2
 #: to the paper's main example (α = 0.1, ``y0 = 2 α``); the points chapter 1's Think!
 #: prompts ask about. 15 frames keep the chapter under 3 MB.
 EXPLORER_GRID = {"kappa": (0.0, 0.01, 0.02, 0.05, 0.1), "alpha": (0.01, 0.03, 0.1)}
-#: Palette size of the static Explorer's frames (keeps chapter 1 under 3 MB).
-EXPLORER_COLOURS = 128
+#: Palette size of the book's static frames (keeps chapter 1 under 3 MB, chapter 3 at 1.5).
+COLOURS = 128
 #: The α values of chapter 6's static validity widget: the rows of its map.
 VALIDITY_ALPHAS = (0.01, 0.02, 0.03, 0.04, 0.05, 0.06)
 #: At most this many frames on one slider (the page stays light).
@@ -74,11 +74,6 @@ class Frame:
     png: bytes
     readout: str
     values: dict = field(default_factory=dict)
-
-    @property
-    def at(self) -> tuple[float, ...]:
-        """The controls' values as a tuple (one element for one control)."""
-        return self.value if isinstance(self.value, tuple) else (self.value,)
 
     @property
     def src(self) -> str:
@@ -203,9 +198,6 @@ def record_frames(widget, control: str, grid, *, colours: int | None = None) -> 
     list of Frame
         In grid order; each frame's ``value`` is the control's value.
     """
-    controls = _controls(widget)
-    if control not in controls:
-        raise ValueError(f"control must be one of {sorted(controls)}, got {control!r}")
     g = record_grid(widget, {control: grid}, colours=colours)
     return [Frame(f.value[0], f.png, f.readout, f.values) for f in g.frames]
 
@@ -272,7 +264,7 @@ def _jsonable(x):
     """A widget number for the page's JSON: floats, None for non-finite, lists for arrays."""
     if x is None or isinstance(x, (str, bool)):
         return x
-    if isinstance(x, np.ndarray) or isinstance(x, (list, tuple)):
+    if isinstance(x, (np.ndarray, list, tuple)):
         return [_jsonable(v) for v in np.asarray(x, dtype=float).ravel()]
     v = float(x)
     return v if math.isfinite(v) else None

@@ -31,7 +31,7 @@ GRID = static_frames.NORMAL_MODE_KAPPAS
 def frames():
     """The frames exactly as chapter 3 records them."""
     return static_frames.record_frames(
-        widgets.normal_mode_widget(kappa=0.05), "kappa", GRID, colours=128
+        widgets.normal_mode_widget(kappa=0.05), "kappa", GRID, colours=static_frames.COLOURS
     )
 
 
@@ -117,7 +117,7 @@ def test_palette_is_close_to_the_live_picture():
     """The stored frame differs from the live widget's PNG by a few grey levels at most."""
     w = widgets.normal_mode_widget(kappa=0.05)
     live = static_frames.record_frames(w, "kappa", (0.05,))[0]
-    stored = static_frames.record_frames(w, "kappa", (0.05,), colours=128)[0]
+    stored = static_frames.record_frames(w, "kappa", (0.05,), colours=static_frames.COLOURS)[0]
     worst, mean = static_frames.palette_deviation(live.png, stored.png)
     assert worst <= 32 and mean < 3, (worst, mean)
     assert len(stored.png) < len(live.png) / 2
@@ -136,9 +136,7 @@ def explorer():
 @pytest.fixture(scope="module")
 def explorer_frames(explorer):
     """The frames exactly as chapter 1 records them."""
-    return static_frames.record_grid(
-        explorer, EXPLORER_GRID, colours=static_frames.EXPLORER_COLOURS
-    )
+    return static_frames.record_grid(explorer, EXPLORER_GRID, colours=static_frames.COLOURS)
 
 
 def test_explorer_grid_is_on_the_live_sliders(explorer):
@@ -252,7 +250,8 @@ def test_explorer_slider_html(explorer_frames):
 def validity_frames():
     """The frames exactly as chapter 6 records them."""
     w = widgets.validity_widget(alpha=0.03)
-    return static_frames.record_frames(w, "alpha", static_frames.VALIDITY_ALPHAS, colours=128)
+    grid = static_frames.VALIDITY_ALPHAS
+    return static_frames.record_frames(w, "alpha", grid, colours=static_frames.COLOURS)
 
 
 def test_validity_grid_is_the_maps_rows():

@@ -36,7 +36,7 @@
       img.alt = f.alt;
       if (readout) readout.innerHTML = f.readout;
       for (var k = 0; k < inputs.length; k++) {
-        var at = f.at ? f.at[k] : f.value;
+        var at = f.at[k];
         if (outputs[k]) outputs[k].textContent = at;
         inputs[k].setAttribute("aria-valuetext", (inputs[k].getAttribute("aria-label") || "") + " = " + at);
       }
