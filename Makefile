@@ -6,11 +6,15 @@
 #   make bench       benchmarks (print timings and ratios; never fail on timing)
 #   make lint        ruff check + ruff format --check
 #   make exercises   student copies of the exercise notebooks in book/exercises/student
-#   make install     only create .venv and install requirements.txt into it
+#   make install     only create .venv and install the locked environment into it
+#   make lock        re-write the lock files from pyproject.toml (keeps every pin it can)
+#   make upgrade     re-resolve the lock files to the newest versions that have wheels
 #
 # Everything runs in the virtual environment $(VENV), created with $(PYTHON) (3.11+)
-# and filled from requirements.txt (which installs this package with -e .) the first
-# time a target needs it, and again whenever requirements.txt or pyproject.toml change.
+# and filled from the lock file requirements-dev.txt (exact pins, binary wheels only;
+# it contains the reader lock requirements.txt), then this package itself with
+# --no-deps, the first time a target needs it and again whenever a lock file or
+# pyproject.toml changes. A new upstream release changes nothing until `make lock`.
 
 PYTHON ?= python3
 VENV ?= .venv
@@ -45,12 +49,33 @@ $(PY):
 	  || { echo "Python 3.11 or newer is needed (PYTHON=$(PYTHON) is $$($(PYTHON) --version 2>&1))"; exit 1; }
 	$(PYTHON) -m venv $(VENV)
 
-$(STAMP): requirements.txt pyproject.toml | $(PY)
-	$(PY) -m pip install --upgrade pip
-	$(PY) -m pip install -r requirements.txt
+# Binary wheels only, from the lock. The one exception is nafflib, which PyPI has
+# as a source archive only (pure Python; it builds in seconds with setuptools).
+PIP_LOCKED := --only-binary=:all: --no-binary=nafflib
+$(STAMP): requirements.txt requirements-dev.txt pyproject.toml | $(PY)
+	$(PY) -m pip install $(PIP_LOCKED) -r requirements-dev.txt
+	$(PY) -m pip install --no-deps --no-build-isolation -e .
 	@touch $@
 
 install: $(STAMP)
+
+# The lock files: uv's resolver (one static binary from PyPI, seconds per resolve,
+# wheels-only resolution and universal markers). requirements.txt is what a reader
+# needs (package + fast + book extras; Binder and the notebooks' install cell use it);
+# requirements-dev.txt adds the dev extra, constrained to the reader's pins.
+UV_COMPILE = $(BIN)/uv pip compile pyproject.toml --universal --python-version 3.11 \
+	--only-binary :all: --no-binary nafflib --quiet --custom-compile-command "make lock"
+.PHONY: lock upgrade
+lock: $(STAMP)
+	$(UV_COMPILE) $(UV_FLAGS) --extra fast --extra book -o requirements.txt
+	$(UV_COMPILE) $(UV_FLAGS) --extra fast --extra book --extra dev -c requirements.txt \
+	  -o requirements-dev.txt
+	@echo "Lock files written. Run 'make test' and 'make book' before committing them."
+
+upgrade:
+	$(MAKE) lock UV_FLAGS=--upgrade
+	@echo "Upgraded to the newest versions with wheels: run 'make test' and 'make book'"
+	@echo "on the new lock (git diff requirements*.txt) before committing it."
 
 book: $(STAMP)
 	$(BIN)/jupyter-book build . --all $(JB_FLAGS)

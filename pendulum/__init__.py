@@ -45,6 +45,7 @@ __version__ = "0.1.0"
 #: and ``pendulum.spectral`` are the modules, ``pendulum.simulate`` and
 #: ``pendulum.spectrum`` the functions.
 _LAZY = (
+    "data",
     "labels",
     "paper",
     "progress",

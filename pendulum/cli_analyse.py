@@ -17,7 +17,7 @@ import warnings
 
 EXAMPLES = """\
 examples:
-  python -m pendulum analyse book/data/synthetic_tracker.txt --length 1
+  python -m pendulum analyse pendulum/data/synthetic_tracker.txt --length 1
   python -m pendulum analyse run2.txt --length 0.82 --rotate 3.5 --plot run2.png
   python -m pendulum analyse two_tracks.txt --length 1 --track "mass B" --scale 0.0005
 

@@ -1,6 +1,6 @@
 """Make the book's worked dataset: a SYNTHETIC Tracker export of a filmed pendulum.
 
-    python scripts/make_synthetic_tracker.py [book/data/synthetic_tracker.txt]
+    python scripts/make_synthetic_tracker.py [pendulum/data/synthetic_tracker.txt]
 
 Not a measurement. The bob's motion comes from the package's most complete
 model (``model="exact"``: the 3-D rod with the exact spherical geometry) with
@@ -71,5 +71,5 @@ def truth(path) -> dict:
 
 
 if __name__ == "__main__":
-    out = make(sys.argv[1] if len(sys.argv) > 1 else "book/data/synthetic_tracker.txt")
+    out = make(sys.argv[1] if len(sys.argv) > 1 else "pendulum/data/synthetic_tracker.txt")
     print(f"wrote {out} ({out.stat().st_size / 1024:.0f} kB)")

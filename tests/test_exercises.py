@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 
 import pendulum
+from pendulum import data
 from pendulum import exercises
 from pendulum.exercises import LEVELS, kinds, registry
 
@@ -138,7 +139,7 @@ def custom_answers():
         "paper": np.array([multiscale.predict(k, 0.03, 0.06).period for k in ks]),
         "slowflow": np.array([slowflow.predict(k, 0.03, 0.06).period for k in ks]),
     }
-    track = tracker.load_csv(ROOT / "book" / "data" / "synthetic_tracker.txt")
+    track = tracker.load_csv(data.path("synthetic_tracker.txt"))
     out["7.6"] = experiment.analyse(
         track.t, track.x, track.y, length=1.0, g=9.81, rotate=math.radians(2.0), t_release=-1.5
     )
@@ -313,7 +314,7 @@ def test_stored_tilt_is_the_synthetic_records_truth():
 
     from pendulum import experiment, tracker
 
-    path = ROOT / "book" / "data" / "synthetic_tracker.txt"
+    path = data.path("synthetic_tracker.txt")
     line = next(x for x in path.read_text().splitlines() if x.startswith("# truth: "))
     truth = json.loads(line.removeprefix("# truth: "))
     assert math.isclose(math.degrees(truth["rotate"]), S["synthetic_tilt_deg"], rel_tol=1e-9)

@@ -1,7 +1,7 @@
 """Bad input to the lab pipeline: clear errors from the API, exit 2 and one line from the CLI.
 
 Also the command of issue 13's "Done when": ``python -m pendulum analyse
-book/data/synthetic_tracker.txt --length 1`` prints kappa, T and the comparison.
+pendulum/data/synthetic_tracker.txt --length 1`` prints kappa, T and the comparison.
 """
 
 from __future__ import annotations
@@ -14,12 +14,12 @@ import warnings
 import numpy as np
 import pytest
 
-from pendulum import cli, lab, lab_report
+from pendulum import cli, data, lab, lab_report
 from pendulum.experiment import analyse
 from pendulum.tracker import load_csv, write_tracker
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-DATASET = ROOT / "book" / "data" / "synthetic_tracker.txt"
+DATASET = data.path("synthetic_tracker.txt")
 
 
 @pytest.fixture(scope="module")

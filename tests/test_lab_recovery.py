@@ -1,6 +1,6 @@
 """The lab pipeline recovers the truth of synthetic Tracker exports (issue 13, "Recovery").
 
-The dataset in book/data is simulated with the exact model (3-D rod, sphere) and damping,
+The dataset in pendulum/data is simulated with the exact model (3-D rod, sphere) and damping,
 then seen by a tilted camera with tracking noise, pixel rounding and dropped frames; its
 truth is stored in its first lines. The analysis (load_csv, then analyse with rotate="auto"
 and the sphere's slow flow) must give kappa within 5 %, T within 2 % and the tilt within
@@ -20,11 +20,12 @@ import numpy as np
 import pytest
 
 import pendulum
+from pendulum import data
 from pendulum.experiment import analyse
 from pendulum.tracker import load_csv
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-DATASET = ROOT / "book" / "data" / "synthetic_tracker.txt"
+DATASET = data.path("synthetic_tracker.txt")
 
 
 def _script():

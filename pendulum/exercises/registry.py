@@ -64,7 +64,7 @@ STORED = {
     "rod_error_0.02": 0.020324,
     # Delta sigma at kappa = 0.01, release (alpha, 2 alpha), alpha = 0.01 ... 0.06
     "ds_alpha_sweep": (0.0049382, 0.0047301, 0.0044592, 0.0043149, 0.0045037, 0.0049830),
-    # the camera tilt (degrees) written into book/data/synthetic_tracker.txt's truth line
+    # the camera tilt (degrees) written into pendulum/data/synthetic_tracker.txt's truth line
     "synthetic_tilt_deg": 2.0,
 }
 
