@@ -36,6 +36,7 @@ import math
 import multiprocessing
 import os
 import signal
+import sys
 import threading
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -102,16 +103,27 @@ _HEYOKA: list = []
 
 
 def _heyoka_module():
-    """The heyoka module, imported once on first use; ``None`` where it does not import."""
+    """The heyoka module, imported once on first use; ``None`` where it does not import.
+
+    A Ctrl-C (or any other ``BaseException`` that is not an ``Exception``) during the
+    first import is not an answer about heyoka: nothing is cached, the modules that the
+    interrupted import left half-initialised (heyoka's, SymPy's) are dropped from
+    ``sys.modules``, and the ``KeyboardInterrupt`` propagates; the next call imports again.
+    """
     if not _HEYOKA:
         with _HEYOKA_LOCK:
             if not _HEYOKA:
+                before = set(sys.modules)
                 try:
                     import heyoka
 
                     _HEYOKA[:] = [heyoka, None]
                 except Exception as exc:  # pragma: no cover - exercised with heyoka hidden
                     _HEYOKA[:] = [None, f"{type(exc).__name__}: {exc}"]
+                except BaseException:
+                    for name in set(sys.modules) - before:
+                        sys.modules.pop(name, None)
+                    raise
     return _HEYOKA[0]
 
 

@@ -29,10 +29,13 @@ notebook themselves. The script checks its own output and fails (exit status 1)
 if a marker or a line of solution code is left.
 
 The student copy starts with a note and a code cell (tagged ``install``) that
-installs the course's package with pip when it is not importable (Colab,
-Binder). Its URL is ``repository.url`` and ``repository.branch`` of the book's
-``_config.yml``: the one place the repository's address is written, used by
-the book's launch buttons too.
+installs the course's package (distribution ``asymmetric-pendulum-course``) with pip
+where it is not installed (Colab, a downloaded copy): this release's tag
+(``v`` + the version in ``pyproject.toml``) of the repository ``repository.url`` of the
+book's ``_config.yml`` (the one place the repository's address is written, used by the
+launch buttons too), constrained by that tag's reader lock ``requirements.txt``. Where a
+different package called ``pendulum`` is importable, it stops with one sentence and
+the fix instead.
 
 The book's build makes the same copies (``book/_ext/student_copies.py`` calls
 :func:`build`) and offers them for download on each exercise page; the
@@ -77,14 +80,31 @@ DEFAULT_SRC = Path("book/exercises")
 DEFAULT_DST = Path("_build/student")
 DEFAULT_CONFIG = Path(__file__).resolve().parents[1] / "_config.yml"
 INSTALL = """\
-# Colab, Binder: install the course's package if it is not installed yet.
+# Colab, Binder, a downloaded copy: install the course's package if it is not installed.
+# Its import name is `pendulum`, its distribution {dist}. A different
+# package called `pendulum` (a date-time library on PyPI) is not it: see the message.
+import importlib.metadata
 import importlib.util
+import pathlib
 import subprocess
 import sys
 
-if importlib.util.find_spec("pendulum") is None:
-    package = {spec}
-    subprocess.check_call([sys.executable, "-m", "pip", "install", "--quiet", package])"""
+try:
+    importlib.metadata.distribution({dist_q})
+except importlib.metadata.PackageNotFoundError:
+    spec = importlib.util.find_spec("pendulum")
+    here = pathlib.Path(spec.origin).parent if spec and spec.origin else None
+    if here is not None and not (here / "lagrangian.py").is_file():
+        raise SystemExit(
+            f"The `pendulum` found here ({{here}}) is another package (the date-time library "
+            "of the same name), not the course's: run `pip uninstall -y pendulum` in a terminal, "
+            "restart the kernel and run this cell again."
+        ) from None
+    if here is None:
+        package = {package}
+        lock = {lock}
+        pip = [sys.executable, "-m", "pip", "install", "--quiet", "--constraint", lock]
+        subprocess.check_call([*pip, package])"""
 LINE_LENGTH = 100  # the project's ruff line length: the copies pass `ruff format --check`
 
 
@@ -100,10 +120,45 @@ def repository_url(config: Path | str = DEFAULT_CONFIG) -> tuple[str, str]:
     return url, str(repo.get("branch", "main")).strip() or "main"
 
 
-def install_cell(url: str, branch: str = "main"):
-    """The first code cell of a student copy: pip-installs the package when missing."""
-    spec = f"pendulum @ git+{url}@{branch}"
-    cell = nbformat.v4.new_code_cell(INSTALL.format(spec=json.dumps(spec)))
+#: The distribution name of the course's package (the import name stays ``pendulum``).
+DISTRIBUTION = "asymmetric-pendulum-course"
+
+
+DEFAULT_PYPROJECT = DEFAULT_CONFIG.with_name("pyproject.toml")
+
+
+def release_ref(pyproject: Path | str = DEFAULT_PYPROJECT) -> str:
+    """The git tag of this release, ``v`` + the package version in ``pyproject.toml``."""
+    import tomllib
+
+    with open(pyproject, "rb") as fh:
+        return "v" + tomllib.load(fh)["project"]["version"]
+
+
+def lock_url(url: str, ref: str) -> str:
+    """Where the reader lock ``requirements.txt`` of ``ref`` can be downloaded from."""
+    host, _, path = url.removeprefix("https://").partition("/")
+    if host == "github.com":
+        return f"https://raw.githubusercontent.com/{path}/{ref}/requirements.txt"
+    return f"{url}/raw/{ref}/requirements.txt"  # GitLab, Gitea and Forgejo lay it out so
+
+
+def install_cell(url: str, ref: str):
+    """The first code cell of a student copy: installs the package when it is missing.
+
+    It installs the release ``ref`` (a tag, not a moving branch) of the repository at
+    ``url`` with the ``fast`` extra, constrained by that release's reader lock; it does
+    nothing where the course's package is installed, and stops with one sentence and the
+    fix where another package called ``pendulum`` would shadow it.
+    """
+    package = f"{DISTRIBUTION}[fast] @ git+{url}@{ref}"
+    source = INSTALL.format(
+        dist=DISTRIBUTION,
+        dist_q=json.dumps(DISTRIBUTION),
+        package=json.dumps(package),
+        lock=json.dumps(lock_url(url, ref)),
+    )
+    cell = nbformat.v4.new_code_cell(source)
     cell.metadata["tags"] = ["install"]
     return cell
 
@@ -178,11 +233,12 @@ def _set_tags(cell, tags: list[str]) -> None:
 def make_student_notebook(nb, name: str = "notebook", repository: tuple[str, str] | None = None):
     """The student copy of an instructor notebook.
 
-    ``repository`` is ``(url, branch)`` for the install cell; default: from
-    ``_config.yml`` (:func:`repository_url`). Returns ``(student_nb,
-    removed_lines, n_stubs)``; the input is not changed.
+    ``repository`` is ``(url, ref)`` for the install cell; default: the URL from
+    ``_config.yml`` (:func:`repository_url`) and this release's tag
+    (:func:`release_ref`). Returns ``(student_nb, removed_lines, n_stubs)``; the
+    input is not changed.
     """
-    url, branch = repository if repository is not None else repository_url()
+    url, ref = repository if repository is not None else (repository_url()[0], release_ref())
     nb = copy.deepcopy(nb)
     label = None
     removed: list[str] = []
@@ -225,7 +281,7 @@ def make_student_notebook(nb, name: str = "notebook", repository: tuple[str, str
         cell.execution_count = None
         cell.metadata.pop("execution", None)
     at = 1 if nb.cells else 0
-    note, install = nbformat.v4.new_markdown_cell(NOTE), install_cell(url, branch)
+    note, install = nbformat.v4.new_markdown_cell(NOTE), install_cell(url, ref)
     note.id, install.id = "student-copy-note", "install-package"  # fixed: stable diffs
     nb.cells[at:at] = [note, install]
     return nb, removed, n_stubs
@@ -283,7 +339,7 @@ def build(sources, dst, *, config: Path | str = DEFAULT_CONFIG, log=print) -> in
     Returns 0, or 1 if a notebook has broken markers or leaks a solution (that
     notebook is then not written; the message goes to ``log``).
     """
-    repository = repository_url(config)
+    repository = (repository_url(config)[0], release_ref(Path(config).with_name("pyproject.toml")))
     dst = Path(dst)
     dst.mkdir(parents=True, exist_ok=True)
     status = 0

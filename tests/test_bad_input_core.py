@@ -280,14 +280,32 @@ def test_tiny_kappa_is_refused_before_any_work():
 
 
 # -------------------------------------------------------------------- Ctrl-C
+# The child says "integrating" once the sweep's first point has finished (a progress
+# bar that prints on its first update): a positive signal, not a guess of how long
+# imports and start-up take on a loaded machine.
 _CHILD = textwrap.dedent(
     """
-    import sys, time
+    import contextlib, sys
     import pendulum
+    from pendulum import simulation
+
+    @contextlib.contextmanager
+    def announcing_bar(total, **kwargs):
+        class Bar:
+            said = False
+            def update(self, n=1):
+                if not self.said:
+                    self.said = True
+                    print("integrating", flush=True)
+            def __getattr__(self, name):
+                return lambda *a, **k: None
+        yield Bar()
+
+    simulation.progress_bar = announcing_bar
     print("ready", flush=True)
     try:
         pendulum.simulate_many([0.01] * 400, 0.04, 0.08, float(sys.argv[2]),
-                               backend=sys.argv[1], workers=2)
+                               backend=sys.argv[1], workers=2, progress=True)
     except KeyboardInterrupt:
         print("interrupted", flush=True)
         sys.exit(130)
@@ -330,7 +348,8 @@ def test_ctrl_c_stops_simulate_many_promptly_and_leaves_no_worker(backend):
     )
     try:
         assert proc.stdout.readline().strip() == "ready"
-        time.sleep(1.5)  # the sweep is running
+        line = proc.stdout.readline().strip()  # blocks until the first point is done
+        assert line == "integrating", (line, proc.stderr.read() if proc.poll() else "")
         assert proc.poll() is None, proc.stderr.read()
         kids = _children(proc.pid)
         if backend == "scipy":
@@ -348,3 +367,62 @@ def test_ctrl_c_stops_simulate_many_promptly_and_leaves_no_worker(backend):
     assert elapsed < 5
     time.sleep(0.2)
     assert not [k for k in kids if _alive(k)], "worker processes left behind"
+
+
+def test_ctrl_c_during_heyokas_first_import_is_not_cached_as_unavailable(monkeypatch):
+    """A KeyboardInterrupt in the first ``import heyoka`` propagates and caches nothing."""
+    from pendulum import simulation
+
+    class Interrupting:
+        def find_spec(self, name, path=None, target=None):
+            if name == "heyoka":
+                raise KeyboardInterrupt
+            return None
+
+    monkeypatch.setattr(simulation, "_HEYOKA", [])
+    for name in [m for m in sys.modules if m == "heyoka" or m.startswith("heyoka.")]:
+        monkeypatch.delitem(sys.modules, name)
+    finder = Interrupting()
+    sys.meta_path.insert(0, finder)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            simulation.available_backends()
+        assert simulation._HEYOKA == []  # nothing cached: the next call imports again
+    finally:
+        sys.meta_path.remove(finder)
+    assert simulation.available_backends() == (("heyoka", "scipy") if HAS_HEYOKA else ("scipy",))
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="POSIX signals")
+def test_a_real_sigint_in_the_first_import_leaves_heyoka_available():
+    """SIGINT while the child imports heyoka for the first time, or just after: either way
+    the child catches one KeyboardInterrupt and then finds the same backends as a
+    process that was never interrupted (the flake of issue 19)."""
+    if not HAS_HEYOKA:
+        pytest.skip("heyoka is not importable here")
+    child = textwrap.dedent(
+        """
+        import time
+        from pendulum import simulation
+        try:
+            print("importing", flush=True)
+            simulation.available_backends()
+            time.sleep(60)  # the signal lands here if the import was quicker
+        except KeyboardInterrupt:
+            print("interrupted", flush=True)
+        print(",".join(simulation.available_backends()), flush=True)
+        """
+    )
+    proc = subprocess.Popen(
+        [sys.executable, "-c", child], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+    try:
+        assert proc.stdout.readline().strip() == "importing"
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    assert proc.returncode == 0, err
+    assert out.split() == ["interrupted", "heyoka,scipy"], (out, err)

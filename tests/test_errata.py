@@ -3,16 +3,14 @@
 from __future__ import annotations
 
 import ast
-import os
 from pathlib import Path
 
 import pytest
+from conftest import paper_source
 
 from pendulum import errata
 
 ROOT = Path(__file__).resolve().parent.parent
-#: The paper's LaTeX source, beside the repository (as in tests/test_paper.py).
-PAPER = ROOT.parent / "shared" / "seed" / "000_90c7821bae5492c5.txt"
 
 
 def _test_names(path: Path) -> set[str]:
@@ -36,11 +34,7 @@ def test_entry_fields(entry):
 
 
 def test_labels_exist_in_the_paper():
-    if not PAPER.is_file():
-        if os.environ.get("CI"):
-            pytest.fail(f"the paper's source is missing in CI: {PAPER}")
-        pytest.skip(f"the paper's source is not beside this clone ({PAPER})")
-    text = PAPER.read_text()
+    text = paper_source()  # skips without the paper outside CI, fails under CI=true
     for e in errata.all_entries():
         assert f"\\label{{{e.label}}}" in text, e.label
 

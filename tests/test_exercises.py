@@ -17,8 +17,7 @@ import numpy as np
 import pytest
 
 import pendulum
-from pendulum import data
-from pendulum import exercises
+from pendulum import data, exercises
 from pendulum.exercises import LEVELS, kinds, registry
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,6 +1,7 @@
 """pendulum.paper's numbering, recounted from the paper's LaTeX source.
 
-The source sits in ``shared/seed/`` beside the repository (so in CI as well); the count
+The source sits in ``shared/seed/`` beside the repository in CI (``conftest.paper_source``
+skips these tests in a clone with nothing beside it, and fails them under ``CI=true``); the count
 follows LaTeX's rules: ``align`` numbers each line not marked ``\\notag``, ``equation`` and
 ``multline`` one number each, ``subequations`` one number with letters, starred
 environments none, and line breaks inside ``array``/``cases`` are not new lines.
@@ -8,24 +9,16 @@ environments none, and line breaks inside ``array``/``cases`` are not new lines.
 
 from __future__ import annotations
 
-import os
 import re
-from pathlib import Path
 
 import pytest
+from conftest import paper_source
 
 from pendulum import paper
 
-ROOT = Path(__file__).resolve().parent.parent
-SOURCE = ROOT.parent / "shared" / "seed" / "000_90c7821bae5492c5.txt"
-
 
 def _source() -> str:
-    if not SOURCE.is_file():
-        if os.environ.get("CI"):
-            pytest.fail(f"the paper's source is missing in CI: {SOURCE}")
-        pytest.skip(f"the paper's source is not beside this clone ({SOURCE})")
-    return SOURCE.read_text().split(r"\begin{document}", 1)[1]
+    return paper_source().split(r"\begin{document}", 1)[1]
 
 
 _ENV = r"subequations|align\*?|equation\*?|multline\*?|array|cases|figure"
@@ -125,3 +118,21 @@ def test_lookups():
     assert paper.fig("fig:comparison c") == "Fig. 4(c)"
     with pytest.raises(ValueError, match="label must be one of"):
         paper.number("eq:nope")
+
+
+@pytest.mark.parametrize(("ci", "outcome"), [("", "skipped"), ("true", "failed")])
+def test_without_the_paper_these_tests_skip_outside_ci_and_fail_under_ci(tmp_path, ci, outcome):
+    import os
+    import subprocess
+    import sys
+
+    env = {k: v for k, v in os.environ.items() if k != "CI"}
+    env |= {"PENDULUM_PAPER": str(tmp_path / "missing.tex"), "CI": ci}
+    test = f"{__file__}::test_equation_numbers_match_the_source"
+    run = subprocess.run(
+        [sys.executable, "-m", "pytest", "-q", "-rsf", "-p", "no:cacheprovider", test],
+        capture_output=True, text=True, env=env, cwd=tmp_path, timeout=300,
+    )  # fmt: skip
+    summary = run.stdout.strip().splitlines()[-1]
+    assert f"1 {outcome}" in summary, run.stdout
+    assert "paper's LaTeX source is not at" in run.stdout  # the reason says what is missing

@@ -214,16 +214,83 @@ def _config_repository():
     return repo["url"].rstrip("/"), repo.get("branch", "main")
 
 
+def _release_tag():
+    import tomllib
+
+    return "v" + tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
+
+
 @pytest.mark.parametrize("name", NAMES)
 def test_install_cell_uses_the_configured_repository(student_dir, name):
-    """The first code cell installs the package from the URL set in _config.yml (and only there)."""
-    url, branch = _config_repository()
+    """The first code cell installs this release (a tag, not a branch) of the repository set
+    in _config.yml (and only there), by the distribution name, with the reader lock."""
+    url, _ = _config_repository()
     student = nbformat.read(student_dir / name, as_version=4)
     first = next(c for c in student.cells if c.cell_type == "code")
     assert "install" in first.metadata.get("tags", [])
-    assert f"git+{url}@{branch}" in first.source and 'find_spec("pendulum")' in first.source
+    tag = _release_tag()
+    assert f'"asymmetric-pendulum-course[fast] @ git+{url}@{tag}"' in first.source
+    assert f"/{tag}/requirements.txt" in first.source and "--constraint" in first.source
+    assert 'find_spec("pendulum") is None' not in first.source  # the name alone proves nothing
     instructor = (EXERCISES / name).read_text()
     assert url not in instructor, "the URL is written once, in _config.yml"
+
+
+def _run_install_cell(source: str, tmp_path, *, path_dirs=(), isolated=False):
+    """Run an install cell in a fresh interpreter whose pip call is replaced by a recorder."""
+    record = tmp_path / "pip-calls.txt"
+    guard = (
+        "import subprocess\n"
+        "def _no_pip(args, **kw):\n"
+        f"    open({str(record)!r}, 'a').write(' '.join(map(str, args)) + '\\n')\n"
+        "subprocess.check_call = _no_pip\n"
+    )
+    script = tmp_path / "cell.py"
+    script.write_text(guard + source)
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    if path_dirs:
+        env["PYTHONPATH"] = os.pathsep.join(map(str, path_dirs))
+    argv = [sys.executable, *(["-S"] if isolated else []), str(script)]
+    run = subprocess.run(argv, capture_output=True, text=True, env=env, cwd=tmp_path, timeout=120)
+    return run, (record.read_text().splitlines() if record.exists() else [])
+
+
+def test_install_cell_stops_with_one_sentence_where_another_pendulum_shadows_it(script, tmp_path):
+    """The date-time library `pendulum` importable, the course's package not installed."""
+    other = tmp_path / "site"
+    (other / "pendulum").mkdir(parents=True)
+    (other / "pendulum" / "__init__.py").write_text("__version__ = '3.3.0'  # dates\n")
+    dist = other / "pendulum-3.3.0.dist-info"
+    dist.mkdir()
+    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: pendulum\nVersion: 3.3.0\n")
+    cell = script.install_cell("https://github.com/o/r", "v9.9.9")
+    run, pip_calls = _run_install_cell(cell.source, tmp_path, path_dirs=[other], isolated=True)
+    assert run.returncode != 0 and not pip_calls  # it stops, and installs nothing
+    message = run.stderr.strip().splitlines()[-1]
+    assert "another package (the date-time library" in message
+    assert "pip uninstall -y pendulum" in message and "restart the kernel" in message
+    assert "Traceback" not in run.stderr  # one sentence, no frames
+
+
+def test_install_cell_does_nothing_where_this_package_is_installed(script, tmp_path):
+    from importlib.metadata import distribution
+
+    distribution("asymmetric-pendulum-course")  # installed here (make install: -e .)
+    cell = script.install_cell("https://github.com/o/r", "v9.9.9")
+    run, pip_calls = _run_install_cell(cell.source, tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert (run.stdout, run.stderr, pip_calls) == ("", "", [])
+
+
+def test_install_cell_installs_the_tag_with_the_lock_where_nothing_is_there(script, tmp_path):
+    cell = script.install_cell("https://github.com/o/r", "v9.9.9")
+    run, pip_calls = _run_install_cell(cell.source, tmp_path, isolated=True)
+    assert run.returncode == 0, run.stderr
+    assert len(pip_calls) == 1
+    call = pip_calls[0]
+    assert "-m pip install --quiet --constraint" in call
+    assert "https://raw.githubusercontent.com/o/r/v9.9.9/requirements.txt" in call
+    assert call.endswith("asymmetric-pendulum-course[fast] @ git+https://github.com/o/r@v9.9.9")
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -290,10 +357,17 @@ def test_install_cell_and_config(script, tmp_path):
     cfg.write_text("repository:\n  url: ''\n")
     with pytest.raises(ValueError, match="repository.url"):
         script.repository_url(cfg)
+    (tmp_path / "pyproject.toml").write_text('[project]\nname = "x"\nversion = "1.2.3"\n')
+    assert script.release_ref(tmp_path / "pyproject.toml") == "v1.2.3"
+    assert script.lock_url("https://gitlab.com/o/r", "v1") == (
+        "https://gitlab.com/o/r/raw/v1/requirements.txt"
+    )
     nb = _nb(nbformat.v4.new_markdown_cell("# Title"))
-    student, _, _ = script.make_student_notebook(nb, repository=("https://github.com/o/r", "dev"))
+    student, _, _ = script.make_student_notebook(nb, repository=("https://github.com/o/r", "v2"))
     assert student.cells[2].metadata["tags"] == ["install"]
-    assert "pendulum @ git+https://github.com/o/r@dev" in student.cells[2].source
+    assert "asymmetric-pendulum-course[fast] @ git+https://github.com/o/r@v2" in (
+        student.cells[2].source
+    )
     compile(student.cells[2].source, "install", "exec")
 
 
