@@ -138,7 +138,12 @@ class IntegrationError(RuntimeError):
 
 
 def available_backends() -> tuple[str, ...]:
-    """Backends that work in this process, fastest first."""
+    """Backends that work in this process, fastest first.
+
+    ``("heyoka", "scipy")`` where heyoka imports (the optional extra ``fast``: heyoka has
+    wheels for Linux only), ``("scipy",)`` elsewhere: every function then runs on the
+    ``scipy.integrate.solve_ivp`` fallback, with the same results to the tolerance asked for.
+    """
     return ("heyoka", "scipy") if _heyoka_module() is not None else ("scipy",)
 
 
