@@ -410,7 +410,7 @@ def trajectory(
     if one_swing_in is not None:
         if isinstance(one_swing_in, bool) or not isinstance(one_swing_in, int) or one_swing_in < 1:
             raise ValueError(f"one_swing_in must be an integer >= 1; got {one_swing_in!r}")
-        per = max(2, int(round(2 * math.pi / rec.dt)))  # samples per swing
+        per = max(2, int(round(2 * math.pi / rec.mean_dt)))  # samples per swing
         starts = range(0, len(rec.t) - per, per * one_swing_in)
         gap = np.array([np.nan])
         m = per + per // 16 + 1  # a little over one swing, so that each loop closes
@@ -1506,7 +1506,7 @@ def animation(
         )
         leg.legend_handles[0].set_linewidth(1.5)
         leg.legend_handles[0].set_alpha(1.0)
-    n_trail = max(2, int(round(trail / traj.dt)))
+    n_trail = max(2, int(round(trail / traj.mean_dt)))
     stops = np.linspace(n_trail, len(traj.t) - 1, n_frames).astype(int)
     step = max(1, len(traj.t) // 3000)  # thin the faint pattern (smaller frames)
 

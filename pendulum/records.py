@@ -11,6 +11,7 @@ field by field.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, fields
 from typing import Any
 
@@ -18,7 +19,14 @@ import numpy as np
 
 from .labels import FIELD_SYMBOLS
 
-__all__ = ["Trajectory", "Modulation", "MODULATION_FIELDS", "check_finite_array"]
+__all__ = ["Trajectory", "Modulation", "MODULATION_FIELDS", "check_finite_array", "CLOCK_RTOL"]
+
+#: A record is evenly sampled when no sample time is further than this
+#: fraction of the mean step from the even grid ``linspace(t[0], t[-1], n)``.
+#: Far above the rounding of ``linspace`` (about 1e-16 t/dt) and far below any
+#: clock error that matters to a spectrum (a timing error ``e dt`` moves a
+#: line's phase by ``ω e dt``, below 1e-6 rad here).
+CLOCK_RTOL = 1e-6
 
 #: The sampled arrays of a :class:`Trajectory`.
 _ARRAYS = ("t", "x", "y", "vx", "vy", "X", "vX", "dissipated")
@@ -176,6 +184,16 @@ class Trajectory:
         :func:`pendulum.simulate`), so that ``energy() + dissipated`` is
         conserved; ``None`` otherwise.
 
+    Notes
+    -----
+    **One clock.** ``t`` may be any increasing sequence (a theory evaluated
+    at chosen times, a window of a record). What assumes even sampling
+    checks it: :attr:`dt`, :meth:`check_clock`, :func:`pendulum.modulation`
+    and :func:`pendulum.spectrum` refuse a record whose sample times stray
+    from the even grid by more than :data:`CLOCK_RTOL` of the mean step, and
+    say to :meth:`resample` it; nothing resamples silently.
+    :attr:`evenly_sampled` tells which a record is.
+
     Raises
     ------
     ValueError
@@ -234,9 +252,83 @@ class Trajectory:
             )
 
     @property
+    def mean_dt(self) -> float:
+        """Mean sampling interval ``(t[-1] - t[0]) / (n - 1)``, even sampling or not."""
+        return float(self.t[-1] - self.t[0]) / (len(self.t) - 1)
+
+    @property
+    def clock_deviation(self) -> float:
+        """Largest distance of a sample time from the even grid, in units of :attr:`mean_dt`."""
+        t = np.asarray(self.t, dtype=float)
+        grid = np.linspace(t[0], t[-1], len(t))
+        return float(np.max(np.abs(t - grid))) / self.mean_dt
+
+    @property
+    def evenly_sampled(self) -> bool:
+        """True when every sample time is within :data:`CLOCK_RTOL` steps of the even grid."""
+        return self.clock_deviation <= CLOCK_RTOL
+
+    def check_clock(self, what: str = "this analysis") -> None:
+        """Raise unless the record is evenly sampled (:attr:`evenly_sampled`).
+
+        Raises
+        ------
+        ValueError
+            Naming ``what`` needs even sampling, how uneven ``t`` is, and
+            pointing to :meth:`resample`.
+        """
+        dev = self.clock_deviation
+        if not dev <= CLOCK_RTOL:
+            steps = np.diff(np.asarray(self.t, dtype=float))
+            raise ValueError(
+                f"{what} needs evenly sampled times, but Trajectory.t is uneven: steps from "
+                f"{steps.min():.4g} to {steps.max():.4g}, a sample {dev:.3g} mean steps off the "
+                f"even grid (tolerance CLOCK_RTOL = {CLOCK_RTOL:g}). Resample it first, e.g. "
+                f"traj.resample({self.mean_dt:.4g}), or compute it on an even grid "
+                "(numpy.linspace)"
+            )
+
+    @property
     def dt(self) -> float:
-        """Sampling interval."""
+        """Sampling interval, for an evenly sampled record.
+
+        Raises
+        ------
+        ValueError
+            If the record is not evenly sampled (see :meth:`check_clock`);
+            :attr:`mean_dt` is the mean step of any record.
+        """
+        self.check_clock("Trajectory.dt")
         return float(self.t[1] - self.t[0])
+
+    def resample(self, dt: float) -> Trajectory:
+        """The record on the even grid ``t[0], t[0] + dt, ...`` (within the record).
+
+        Every array is interpolated by a cubic spline through the samples
+        (``scipy.interpolate.CubicSpline``): accurate where the record holds
+        many samples per swing (its error falls like ``(ω dt_old)**4``), so
+        resample records of at least about 10 samples per swing.
+
+        Parameters
+        ----------
+        dt : float
+            The new sampling interval, ``0 < dt <= t[-1] - t[0]``.
+        """
+        from scipy.interpolate import CubicSpline
+
+        from .params import check_finite, plain
+
+        dt = check_finite("dt", dt)
+        span = float(self.t[-1] - self.t[0])
+        if not 0 < dt <= span:
+            raise ValueError(f"dt must satisfy 0 < dt <= t[-1] - t[0] = {span:g}; got {plain(dt)}")
+        n = int(math.floor(span / dt * (1 + 1e-12))) + 1
+        grid = float(self.t[0]) + dt * np.arange(n)
+        kw = {f.name: getattr(self, f.name) for f in fields(self)}
+        for k in _ARRAYS:
+            if kw[k] is not None:
+                kw[k] = grid if k == "t" else CubicSpline(self.t, kw[k])(grid)
+        return Trajectory(**kw)
 
     @property
     def t_max(self) -> float:
@@ -311,7 +403,7 @@ class Trajectory:
         if count < 2:
             raise ValueError(
                 f"the window [{t_start:g}, {t_stop:g}] holds {count} sample(s) of the record "
-                f"[{float(self.t[0]):g}, {self.t_max:g}] (dt = {self.dt:g}); a Trajectory "
+                f"[{float(self.t[0]):g}, {self.t_max:g}] (dt = {self.mean_dt:g}); a Trajectory "
                 "needs at least 2: choose t_start < t_stop inside the record"
             )
         kw = {f.name: getattr(self, f.name) for f in fields(self)}

@@ -37,10 +37,17 @@ __all__ = [
     "ANALYSIS_DT",
     "ZERO_DELTA_SIGMA",
     "MAX_DECAY",
+    "ZERO_LINE_BINS",
 ]
 
 #: Sampling interval that :func:`modulation` decimates to (Nyquist π > 3σ).
 ANALYSIS_DT = 1.0
+#: A line within this many frequency resolutions ``2π/t_record`` of zero is
+#: the mean or a drift of the record (a camera's origin, a slow sag), never
+#: one of the pendulum's lines, which lie near ``1`` (units of ``omega_y``):
+#: :func:`modulation` and :func:`modulation_of` never take it as a line.
+ZERO_LINE_BINS = 2.0
+
 #: ``|Δσ|`` below this is "no modulation": far above NAFF's round-off
 #: (about 1e-13 on clean records) and far below any physical Δσ here
 #: (Δσ ≈ κ/2 for small amplitudes).
@@ -148,6 +155,7 @@ def spectrum(traj: Trajectory, component: str = "x", *, pad: int = 4) -> Spectru
     if component not in ("x", "y", "X"):
         raise ValueError(f"component must be 'x', 'y' or 'X'; got {plain(component)}")
     sig = getattr(traj, component)
+    traj.check_clock("pendulum.spectrum")
     if sig is None:
         raise ValueError(f"component 'X' needs the 'rod' or 'exact' model; got {traj.model!r}")
     pad = check_int("pad", pad, minimum=1)
@@ -282,6 +290,23 @@ def _side(p: Peaks, main: int, target: float, spacing: float):
     return best
 
 
+def _oscillating(p: Peaks, low: float, name: str) -> Peaks:
+    """``p`` without the lines below ``low`` (an offset or a drift, not the pendulum's)."""
+    keep = p.frequency >= low
+    if not np.any(keep):
+        raise ValueError(
+            f"{name} has no oscillating line: every line found lies below {low:.3g} (within "
+            f"{ZERO_LINE_BINS:g} frequency resolutions of zero), i.e. {name} only drifts; "
+            "check the record, or use a longer one"
+        )
+    if np.all(keep):
+        return p
+    return Peaks(
+        frequency=p.frequency[keep], amplitude=p.amplitude[keep], phase=p.phase[keep],
+        method=p.method,
+    )  # fmt: skip
+
+
 def _signed_ratio(p: Peaks, side: int, main: int) -> float:
     sign = 1.0 if math.cos(p.phase[side] - p.phase[main]) >= 0 else -1.0
     return sign * float(p.amplitude[side] / p.amplitude[main])
@@ -357,6 +382,7 @@ def modulation(
         )
     x = check_finite_array("traj.x", traj.x)  # the whole record, before decimation
     y = check_finite_array("traj.y", traj.y)
+    traj.check_clock("pendulum.modulation")  # a spectrum needs one sampling interval
     stride = max(1, int(round(analysis_dt / traj.dt)))
     meta = dict(traj.params)
     return _measure(
@@ -388,6 +414,15 @@ def modulation_of(
     :class:`~pendulum.records.Trajectory` (measured data). The arrays are
     analysed as given (no decimation), so ``dt`` must resolve the lines:
     ``0 < dt <= 1`` (Nyquist ``π/dt`` above the third harmonic).
+
+    Measured positions carry an offset (the camera's origin is not the
+    pendulum's rest point): the mean of each array is removed first, and a
+    line within :data:`ZERO_LINE_BINS` frequency resolutions ``2π/t_record``
+    of zero (what is left of an offset or a slow drift) is never taken as a
+    line, so ``modulation_of(x + c, y + c, dt)`` measures what
+    ``modulation_of(x, y, dt)`` does. The samples must be evenly spaced by
+    ``dt``: resample a record with an uneven clock first (e.g.
+    :meth:`pendulum.records.Trajectory.resample`).
 
     Parameters
     ----------
@@ -443,6 +478,10 @@ def _measure(x, y, dt, *, n_lines, method, damping, t0, meta, stacklevel) -> Mod
             "record of at least a few modulation periods (thousands of time units)"
         )
     meta.update(method=method, dt_analysis=dt, t_record=t_record)
+    # An offset (the mean) is no line of the pendulum: remove it before anything else,
+    # before the decay is divided out (the offset does not decay).
+    meta.update(offset_x=float(np.mean(x)), offset_y=float(np.mean(y)))
+    x, y = x - meta["offset_x"], y - meta["offset_y"]
     if damping > 0:
         if damping * t_record > MAX_DECAY:
             raise ValueError(
@@ -462,8 +501,9 @@ def _measure(x, y, dt, *, n_lines, method, damping, t0, meta, stacklevel) -> Mod
         raise ValueError("the bob never moves (x0 = y0 = 0 and no velocity): nothing to analyse")
     moves_x = np.ptp(x) > 1e-12 * scale
     moves_y = np.ptp(y) > 1e-12 * scale
-    px = peaks(x, dt, n=n_lines, method=method) if moves_x else None
-    py = peaks(y, dt, n=n_lines, method=method) if moves_y else None
+    low = ZERO_LINE_BINS * 2 * math.pi / t_record
+    px = _oscillating(peaks(x, dt, n=n_lines, method=method), low, "x") if moves_x else None
+    py = _oscillating(peaks(y, dt, n=n_lines, method=method), low, "y") if moves_y else None
     meta.update(lines_x=px, lines_y=py)
     if px is None or py is None:  # planar motion along an axis
         return Modulation(
