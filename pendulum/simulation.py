@@ -37,6 +37,7 @@ import multiprocessing
 import os
 import signal
 import threading
+import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
@@ -55,7 +56,11 @@ __all__ = [
     "estimate_cost",
     "rod_frequency",
     "IntegrationError",
+    "FailedRun",
     "DEFAULT_GAMMA",
+    "TOL_MIN",
+    "STEP_FACTOR",
+    "MAX_ROD_START",
     "SAMPLES_PER_UNIT_TIME",
     "MAX_RECORD_BYTES",
     "MAX_ROD_PERIODS",
@@ -81,6 +86,22 @@ MAX_ESTIMATED_SECONDS = 600.0
 #: damping) is off by more than this is rejected. Healthy runs drift by
 #: ~1e-14 (heyoka) or ~1e-11 (scipy).
 MAX_ENERGY_DRIFT = 1e-6
+#: Smallest ``tol`` accepted, by backend. heyoka: machine epsilon, its default;
+#: a smaller tolerance cannot be honoured in double precision, and heyoka raises
+#: the Taylor order with it (about 350 at 1e-300: minutes for ten time units).
+#: scipy: ``1e-13``, the tightest relative tolerance DOP853 holds in double
+#: precision here (scipy itself raises ``rtol`` below ``100 eps``).
+TOL_MIN = {"heyoka": float(np.finfo(float).eps), "scipy": 1e-13}
+#: A run stops with an :class:`IntegrationError` when it takes more than this
+#: many times its estimated cost: Taylor steps on heyoka (:func:`estimate_cost`'s
+#: ``steps``; the step count is what the seconds follow), wall-clock seconds on
+#: scipy (at least :data:`_SCIPY_MIN_BUDGET` seconds).
+STEP_FACTOR = 20.0
+#: ``rod_start="slow"`` starts the rod's end at ``X0 = kappa/(1 - kappa) x0``; a
+#: start at ``|X0| >= MAX_ROD_START`` string lengths (``kappa`` near 1) is
+#: refused: it is far outside the small deflections of the rod's linear spring,
+#: and such runs ran for minutes before failing.
+MAX_ROD_START = 1.0
 
 _BACKENDS = ("auto", "heyoka", "scipy")
 #: Models whose height is the exact sphere, singular at x**2 + y**2 = 1; scipy
@@ -92,6 +113,14 @@ _ROD_STARTS = ("slow", "rest")
 #: models) and per period of the fast rod mode (3-DOF models).
 _SECONDS_PER_TIME = {"heyoka": 2e-6, "scipy": 5e-4}
 _SECONDS_PER_ROD_PERIOD = {"heyoka": 2e-6, "scipy": 2e-3}
+#: Measured heyoka steps (tol = eps) per unit of time (2-D: 0.8 to 3.2; 3-DOF: 10
+#: to 26 besides those of the rod mode) and per period of the fast rod mode (3 to
+#: 4), with margin; and the smallest step budget of any run.
+_STEPS_PER_TIME = {False: 4.0, True: 30.0}
+_STEPS_PER_ROD_PERIOD = 5.0
+_MIN_STEPS = 100_000
+#: The smallest wall-clock budget of a scipy run (seconds).
+_SCIPY_MIN_BUDGET = 30.0
 #: heyoka runs estimated to take longer than this check for Ctrl-C between steps.
 _CALLBACK_SECONDS = 0.05
 
@@ -194,6 +223,17 @@ def _tol(backend: str, tol) -> float:
     tol = check_finite("tol", tol)
     if not 0 < tol < 1e-3:
         raise ValueError(f"tol must satisfy 0 < tol < 1e-3; got {plain(tol)}")
+    if tol < TOL_MIN[backend]:
+        why = (
+            "machine epsilon: a tighter tolerance cannot be met in double precision, and "
+            "heyoka would raise its Taylor order (about 350 at 1e-300) and run for minutes"
+            if backend == "heyoka"
+            else "the tightest relative tolerance DOP853 holds in double precision"
+        )
+        raise ValueError(
+            f"tol must satisfy tol >= {TOL_MIN[backend]:.3g} on the {backend} backend ({why}); "
+            f"got {plain(tol)}. Leave tol=None for the backend's most accurate default"
+        )
     return tol
 
 
@@ -219,7 +259,14 @@ def estimate_cost(model: str, kappa: float, gamma: float, t_max: float, backend:
     m = get_model(model, kappa)
     periods = t_max * rod_frequency(kappa, gamma) / (2 * math.pi) if m.has_rod else 0.0
     seconds = t_max * _SECONDS_PER_TIME[backend] + periods * _SECONDS_PER_ROD_PERIOD[backend]
-    return {"rod_periods": periods, "seconds": seconds}
+    steps = t_max * _STEPS_PER_TIME[m.has_rod] + periods * _STEPS_PER_ROD_PERIOD
+    return {"rod_periods": periods, "seconds": seconds, "steps": steps}
+
+
+def _step_budget(run) -> int:
+    """Most heyoka steps a run may take: :data:`STEP_FACTOR` times the estimate."""
+    steps = estimate_cost(run.name, run.kappa, run.gamma, run.t_max, "heyoka")["steps"]
+    return int(min(max(STEP_FACTOR * steps, _MIN_STEPS), 2**62))
 
 
 def _check_cost(name, m: Model, kappa, gamma, t_max, n, backend, damped):
@@ -288,6 +335,14 @@ def _prepare(
     _check_cost(model, m, kappa, gamma, t_max, n, backend, damping != 0)
     if m.has_rod:
         r = kappa / (1 - kappa) if rod_start == "slow" else 0.0
+        if max(abs(r * x0), abs(r * vx0)) >= MAX_ROD_START:
+            raise ValueError(
+                f"rod_start='slow' would start the rod's end at X0 = kappa/(1 - kappa) x0 = "
+                f"{r * x0:.3g} (velocity {r * vx0:.3g}) at kappa = {float(kappa)!r}: "
+                f"|X0| >= MAX_ROD_START = {MAX_ROD_START:g} string lengths, far outside the "
+                "rod's small deflections. Use rod_start='rest' (the rod starts undeflected), "
+                "or a smaller x0 or kappa"
+            )
         state0 = [x0, y0, r * x0, vx0, vy0, r * vx0]
     else:
         state0 = [x0, y0, vx0, vy0]
@@ -366,19 +421,37 @@ def _run_heyoka(ta, run: _Run, stop: threading.Event | None = None):
             kw["callback"] = lambda _ta: True
         else:
             kw["callback"] = lambda _ta: not stop.is_set()
-    res = ta.propagate_grid(run.grid, **kw)
+    budget = _step_budget(run)
+    res = ta.propagate_grid(run.grid, max_steps=budget, **kw)
     outcome, out = res[0], res[-1]
     if stop is not None and stop.is_set():
         raise _Interrupted
+    if outcome == _heyoka_module().taylor_outcome.step_limit:
+        raise IntegrationError(
+            f"heyoka stopped at t = {ta.time:.6g} of {run.t_max:.6g} after {budget} steps, "
+            f"STEP_FACTOR = {STEP_FACTOR:g} times the steps estimated for this run: the motion "
+            "is far stiffer than the model's usual motion (a release near the edge of the "
+            "model's domain, or kappa near 1)" + _rod_hint(run)
+        )
     if outcome != _heyoka_module().taylor_outcome.time_limit:
         raise IntegrationError(
             f"heyoka stopped at t = {ta.time:.6g} of {run.t_max:.6g} with outcome {outcome}; "
-            "the initial condition may leave the model's domain"
+            "the initial condition may leave the model's domain" + _rod_hint(run)
         )
     out = np.array(out, copy=True)
     if out.shape[0] != run.n or not np.all(np.isfinite(out)):
         raise IntegrationError("heyoka returned a truncated or non-finite trajectory")
     return out
+
+
+def _rod_hint(run: _Run) -> str:
+    """For a rod started on its slow manifold: the hint that a start at rest may work."""
+    if not run.model.has_rod or run.state0[2] == 0:
+        return ""
+    return (
+        f". The rod started on its slow manifold (rod_start='slow', X0 = {run.state0[2]:.3g}); "
+        "rod_start='rest' starts it undeflected and may stay in the domain"
+    )
 
 
 def _heyoka(run: _Run):
@@ -388,6 +461,10 @@ def _heyoka(run: _Run):
 
 
 # ------------------------------------------------------------------- scipy
+class _OverBudget(Exception):
+    """A scipy run exceeded its wall-clock budget (``args[0]`` is the time reached)."""
+
+
 def _scipy(run: _Run):
     from scipy.integrate import solve_ivp
 
@@ -402,9 +479,23 @@ def _scipy(run: _Run):
 
         singular.terminal = True
         events = singular
+    f = float_rhs(run.model, run.kappa, run.gamma, run.damping)
+    budget = max(
+        _SCIPY_MIN_BUDGET,
+        STEP_FACTOR * estimate_cost(run.name, run.kappa, run.gamma, run.t_max, "scipy")["seconds"],
+    )
+    deadline = time.monotonic() + budget
+    calls = [0]
+
+    def rhs(t, s):
+        calls[0] += 1
+        if calls[0] % 4096 == 0 and time.monotonic() > deadline:
+            raise _OverBudget(t)
+        return f(t, s)
+
     try:
         sol = solve_ivp(
-            float_rhs(run.model, run.kappa, run.gamma, run.damping),
+            rhs,
             (0.0, float(grid[-1])),
             np.asarray(run.state0, dtype=float),
             method="DOP853",
@@ -413,6 +504,13 @@ def _scipy(run: _Run):
             atol=SCIPY_ATOL,
             events=events,
         )
+    except _OverBudget as exc:
+        raise IntegrationError(
+            f"solve_ivp stopped at t = {exc.args[0]:.6g} of {run.t_max:.6g} after {budget:.3g} s, "
+            f"STEP_FACTOR = {STEP_FACTOR:g} times the time estimated for this run: the motion "
+            "is far stiffer than the model's usual motion (a release near the edge of the "
+            "model's domain, or kappa near 1)" + _rod_hint(run)
+        ) from None
     except (ZeroDivisionError, ValueError, OverflowError) as exc:  # math domain errors
         raise IntegrationError(
             f"solve_ivp failed ({type(exc).__name__}: {exc}); "
@@ -427,7 +525,7 @@ def _scipy(run: _Run):
     if sol.status != 0 or sol.y.shape[1] != len(grid):
         raise IntegrationError(
             f"solve_ivp stopped early (status {sol.status}): {sol.message}; "
-            "the initial condition may leave the model's domain"
+            "the initial condition may leave the model's domain" + _rod_hint(run)
         )
     out = sol.y.T
     if not np.all(np.isfinite(out)):
@@ -589,6 +687,39 @@ def simulate(
 
 
 # ------------------------------------------------------------------ sweeps
+@dataclass(frozen=True)
+class FailedRun:
+    """A point of :func:`simulate_many` whose integration failed (``keep_failures=True``).
+
+    Attributes
+    ----------
+    index : int
+        Its place in the (flattened, C-order) sweep.
+    point : dict
+        ``model, kappa, gamma, x0, y0, vx0, vy0, t_max`` of the point.
+    error : Exception
+        The :class:`IntegrationError` (or ``ValueError``) it raised; its message
+        starts with ``point i of the sweep (...)``.
+    """
+
+    index: int
+    point: dict
+    error: Exception
+
+    @property
+    def message(self) -> str:
+        """The error's message."""
+        return str(self.error)
+
+
+def _failed_run(i: int, run: _Run, exc: Exception) -> FailedRun:
+    point = {
+        "model": run.name, "kappa": run.kappa, "gamma": run.gamma, "x0": run.x0,
+        "y0": run.y0, "vx0": run.vx0, "vy0": run.vy0, "t_max": run.t_max,
+    }  # fmt: skip
+    return FailedRun(index=i, point=point, error=_failed_point(i, run, exc))
+
+
 def _failed_point(i: int, run: _Run, exc: Exception) -> Exception:
     """The same error, saying which point of the sweep failed."""
     new = type(exc)(f"point {i} of the sweep ({run.where}): {exc}")
@@ -608,7 +739,7 @@ def _integrate_indexed(item):  # pragma: no cover - runs in the worker processes
         return i, None, exc
 
 
-def _sweep_heyoka(runs: list[_Run], workers: int, bar) -> list[Trajectory]:
+def _sweep_heyoka(runs: list[_Run], workers: int, bar, keep: bool = False) -> list[Trajectory]:
     local = threading.local()
     stop = threading.Event()
 
@@ -625,6 +756,8 @@ def _sweep_heyoka(runs: list[_Run], workers: int, bar) -> list[Trajectory]:
         try:
             return _check_energy(_trajectory(_run_heyoka(cache[key], run, stop), run))
         except (IntegrationError, ValueError) as exc:
+            if keep:
+                return _failed_run(i, run, exc)
             raise _failed_point(i, run, exc) from exc
 
     results: list[Trajectory] = [None] * len(runs)  # type: ignore[list-item]
@@ -642,14 +775,16 @@ def _sweep_heyoka(runs: list[_Run], workers: int, bar) -> list[Trajectory]:
     return results
 
 
-def _sweep_scipy(runs: list[_Run], workers: int, bar) -> list[Trajectory]:
+def _sweep_scipy(runs: list[_Run], workers: int, bar, keep: bool = False) -> list[Trajectory]:
     results: list[Trajectory] = [None] * len(runs)  # type: ignore[list-item]
     if workers == 1 or len(runs) == 1:
         for i, run in enumerate(runs):
             try:
                 results[i] = _integrate(run)
             except (IntegrationError, ValueError) as exc:
-                raise _failed_point(i, run, exc) from exc
+                if not keep:
+                    raise _failed_point(i, run, exc) from exc
+                results[i] = _failed_run(i, run, exc)
             bar.update(1)
         return results
     # Workers ignore SIGINT: Ctrl-C reaches the parent, which terminates them.
@@ -667,9 +802,9 @@ def _sweep_scipy(runs: list[_Run], workers: int, bar) -> list[Trajectory]:
                 pending[queued] = pool.apply_async(_integrate_indexed, ((queued, runs[queued]),))
                 queued += 1
             _, traj, exc = pending.pop(i).get()
-            if exc is not None:
+            if exc is not None and not keep:
                 raise _failed_point(i, runs[i], exc) from exc
-            results[i] = traj
+            results[i] = traj if exc is None else _failed_run(i, runs[i], exc)
             bar.update(1)
     except BaseException:
         pool.terminate()
@@ -697,6 +832,7 @@ def simulate_many(
     damping: float = 0.0,
     workers: int | None = None,
     progress: bool = False,
+    keep_failures: bool = False,
 ) -> list[Trajectory]:
     """Integrate a sweep of trajectories in parallel.
 
@@ -717,10 +853,16 @@ def simulate_many(
     progress : bool
         Show a progress bar (:func:`pendulum.progress.progress_bar`) while
         the sweep runs.
+    keep_failures : bool
+        ``False`` (default): the first point whose integration fails stops
+        the sweep with its error. ``True``: every point runs, and a failed
+        one is a :class:`FailedRun` (the point, the error) in its place in
+        the list, beside the finished trajectories. Invalid input is refused
+        up front either way.
 
     Returns
     -------
-    list of Trajectory
+    list of Trajectory (and FailedRun with ``keep_failures=True``)
         In the (flattened, C-order) order of the broadcast inputs.
 
     Raises
@@ -744,6 +886,8 @@ def simulate_many(
         ) from None
     if workers is not None:
         workers = check_int("workers", workers, minimum=1)
+    if not isinstance(keep_failures, (bool, np.bool_)):
+        raise ValueError(f"keep_failures must be True or False; got {plain(keep_failures)}")
     points = list(zip(*(arr.ravel() for arr in arrays), strict=True))
     runs = []
     for i, (k, a, b, g, u, v) in enumerate(points):  # validate everything before any work
@@ -776,5 +920,5 @@ def simulate_many(
     workers = workers or os.cpu_count() or 1
     with progress_bar(len(runs), enabled=progress, desc="simulating") as bar:
         if runs[0].backend == "heyoka":
-            return _sweep_heyoka(runs, workers, bar)
-        return _sweep_scipy(runs, workers, bar)
+            return _sweep_heyoka(runs, workers, bar, bool(keep_failures))
+        return _sweep_scipy(runs, workers, bar, bool(keep_failures))

@@ -42,6 +42,10 @@ __all__ = [
     "predict_from_amplitudes",
     "validity",
     "theory_trajectory",
+    "ORDERING_MAX",
+    "ROOT_SHIFT_MAX",
+    "KAPPA_MAX",
+    "PERIOD_RTOL",
 ]
 
 
@@ -223,13 +227,38 @@ def theory_trajectory(kappa, x0, y0, t, *, form: str = "first-order") -> Traject
     )
 
 
-def validity(kappa, x0, y0, *, form: str = "first-order") -> str | None:
+#: The paper's expansion orders the release against the coupling: the cubic
+#: terms (amplitude squared) are small against the detuning κ/2. Measured on
+#: random releases (``tests/test_theory_edges.py``), T errs by at most about
+#: 10 % while ``x0**2 + y0**2 <= ORDERING_MAX * kappa``, by up to 80 % beyond.
+ORDERING_MAX = 1.0
+#: The root ``(a, b)`` of the release equations is a small correction to the
+#: release ``(x0, y0)`` on the expansion's branch; a root further than this
+#: (relative, either component) is outside what the expansion describes.
+ROOT_SHIFT_MAX = 0.25
+#: Above this κ the expansion's own O(κ) corrections to T exceed about 10 %.
+KAPPA_MAX = 0.3
+#: Where :func:`validity` with ``strict=True`` says nothing, the period is
+#: within this relative tolerance of the numerics of the reduced model
+#: (the property test of ``tests/test_theory_edges.py`` checks it).
+PERIOD_RTOL = 0.12
+
+
+def validity(kappa, x0, y0, *, form: str = "first-order", strict: bool = False) -> str | None:
     """``None`` when :func:`predict` has an answer at this release, else the short reason.
 
     The reasons: the input is invalid, the release is at rest, or the
     release equations have no root on the small-amplitude branch
     (:class:`NoPhysicalRoot`: κ = 0 with both amplitudes nonzero, or a
     release on the y axis with ``y0**2 >= 2 kappa``).
+
+    With ``strict=True`` it also names where :func:`predict` answers but the
+    expansion's own assumptions fail, for a modulated release (both ``x0``
+    and ``y0`` non-zero): the ordering ``x0**2 + y0**2 <= ORDERING_MAX *
+    kappa`` (:data:`ORDERING_MAX`), a root ``(a, b)`` of ``eq:x0 & y0`` more
+    than :data:`ROOT_SHIFT_MAX` (relative) from the release, and
+    ``kappa > KAPPA_MAX``. Where ``strict=True`` says nothing, ``T`` is
+    within :data:`PERIOD_RTOL` of the reduced model's numerics.
     """
     try:
         kappa, x0, y0 = check_release(kappa, x0, y0)
@@ -239,10 +268,31 @@ def validity(kappa, x0, y0, *, form: str = "first-order") -> str | None:
     if x0 == 0 and y0 == 0:
         return "the bob is released at rest at the origin: nothing to predict"
     try:
-        amplitudes(kappa, x0, y0)
+        a, b = amplitudes(kappa, x0, y0)
     except NoPhysicalRoot as exc:
         why = str(exc).partition(": ")[2].partition(". The release amplitudes")[0]
         return f"no physical root of the release equations: {why}"
+    if not strict or x0 == 0 or y0 == 0:
+        return None
+    n = x0 * x0 + y0 * y0
+    if n > ORDERING_MAX * kappa:
+        return (
+            f"the ordering assumption fails: x0**2 + y0**2 = {n:.3g} exceeds "
+            f"{ORDERING_MAX:g} * kappa = {ORDERING_MAX * kappa:.3g} (the expansion needs the "
+            "amplitude squared small against the coupling); use the slow flow"
+        )
+    shift = max(abs(float(a) / x0 - 1), abs(float(b) / y0 - 1))
+    if shift > ROOT_SHIFT_MAX:
+        return (
+            f"the root of the release equations (a, b) = ({float(a):.4g}, {float(b):.4g}) lies "
+            f"{shift:.3g} (relative) from the release ({x0:.4g}, {y0:.4g}), more than "
+            f"ROOT_SHIFT_MAX = {ROOT_SHIFT_MAX:g}: outside the expansion's small correction"
+        )
+    if kappa > KAPPA_MAX:
+        return (
+            f"kappa = {kappa:.4g} exceeds KAPPA_MAX = {KAPPA_MAX:g}: the first-order expansion's "
+            "O(kappa) corrections to T exceed about 10 %"
+        )
     return None
 
 

@@ -79,6 +79,7 @@ __all__ = [
     "trajectory",
     "predict",
     "validity",
+    "period_tolerance",
     "theory_trajectory",
     "N_SAMPLES",
 ]
@@ -544,8 +545,27 @@ def predict(
     )
 
 
-def validity(kappa, x0, y0, *, model: str = "reduced") -> str | None:
-    """``None`` when :func:`predict` has an answer at this release, else the short reason."""
+def period_tolerance(kappa, x0, y0) -> float:
+    """Relative tolerance of the slow flow's ``T`` against a simulation: ``1e-3 + x0**2 + y0**2``.
+
+    The cubic averaging drops terms of relative order ``N = x0**2 + y0**2``
+    (the second order, :mod:`pendulum.theory.slowflow_order2`, changes T by
+    about ``0.38 N`` on the paraboloid); ``1e-3`` covers a measured period.
+    Where :func:`validity` says nothing, ``T`` is within this of the numerics
+    of the model (``tests/test_theory_edges.py`` checks it on random releases).
+    """
+    return 1e-3 + float(x0) ** 2 + float(y0) ** 2
+
+
+def validity(kappa, x0, y0, *, model: str = "reduced", strict: bool = False) -> str | None:
+    """``None`` when :func:`predict` has an answer at this release, else the short reason.
+
+    ``strict=True`` asks also whether the theory's own assumptions hold; the
+    slow flow's (a weakly nonlinear motion, ``x0**2 + y0**2 < 0.25``, and a
+    release resolved in double precision) are already input checks, so the
+    answer is the same: where it is ``None``, ``T`` is within
+    :func:`period_tolerance` of the numerics, for every ``0 <= kappa < 1``.
+    """
     try:
         _coefficients(model)
         kappa, x0, y0 = _check(kappa, x0, y0)

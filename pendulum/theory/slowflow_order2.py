@@ -34,7 +34,17 @@ from ..records import Modulation
 from . import slowflow as _sf
 from .inputs import plain
 
-__all__ = ["MODELS", "slow_release", "hamiltonian", "rhs", "period", "predict", "validity"]
+__all__ = [
+    "MODELS",
+    "slow_release",
+    "hamiltonian",
+    "rhs",
+    "period",
+    "predict",
+    "validity",
+    "KAPPA_MIN",
+    "CORRECTION_MAX",
+]
 
 MODELS = _sf.MODELS
 
@@ -219,6 +229,44 @@ def period(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> flo
     return 2 * val / N
 
 
+#: Below this κ the order-2 period is not evaluated: the detuning ``1 - sqrt(1 - kappa)``
+#: inside its coefficients then carries a relative round-off of ``1e-16/kappa >= 1e-7``,
+#: which the quadrature's root finding amplifies into refusals and wrong periods
+#: (892 times the first order's on the sphere at kappa = 1e-17).
+KAPPA_MIN = 1e-9
+#: The second-order correction to T is of the order of the action ``N = x0**2 + y0**2``
+#: (about 0.38 N on the paraboloid, 0.03 N on the sphere); a correction larger than
+#: ``CORRECTION_MAX * N`` is round-off, not the series, and is not returned.
+CORRECTION_MAX = 1.0
+
+
+def _second_order_period(kappa, x0, y0, model, first_period):
+    """``(T, None)``, or ``(None, why the order-2 series lost precision here)``."""
+    if kappa < KAPPA_MIN:
+        return None, (
+            f"kappa = {kappa:.3g} is below KAPPA_MIN = {KAPPA_MIN:g}, where the order-2 "
+            "coefficients lose their precision (the detuning 1 - sqrt(1 - kappa) carries a "
+            f"relative round-off of about {1e-16 / kappa:.1g})"
+        )
+    try:
+        T = period(kappa, x0, y0, model=model)
+    except ValueError as exc:
+        if "no bounded orbit" not in str(exc):
+            raise  # a release too close to an axis: refused, the message says what to do
+        return None, (
+            "the order-2 quadrature found no bounded orbit, which a release from rest always "
+            "has: its roots are lost in round-off here"
+        )
+    n = x0 * x0 + y0 * y0
+    if not abs(T / first_period - 1) <= CORRECTION_MAX * n:
+        return None, (
+            f"the order-2 correction to T ({T / first_period - 1:.3g}, relative) exceeds its own "
+            f"order CORRECTION_MAX * (x0**2 + y0**2) = {CORRECTION_MAX * n:.3g}: round-off, "
+            "not the series"
+        )
+    return T, None
+
+
 def predict(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Modulation:
     """The second-order slow flow's :class:`Modulation` (``slowflow.predict(order=2)``).
 
@@ -226,6 +274,12 @@ def predict(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Mo
     second order; the line frequencies σ and the ratios ζ are the first-order
     values of :func:`pendulum.theory.slowflow.predict` (``meta["order"] = 2``,
     ``meta["second_order_fields"] = ("period", "delta_sigma")``).
+
+    Where the order-2 series loses its precision (``kappa < KAPPA_MIN``, a
+    quadrature whose roots are lost in round-off, or a correction larger than
+    its own order, see :data:`CORRECTION_MAX`) the first order's record is
+    returned instead, with ``meta["order"] = 1`` and the reason in
+    ``meta["order2_fallback"]``; a release too close to an axis is refused.
 
     Parameters
     ----------
@@ -240,24 +294,40 @@ def predict(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Mo
     -------
     Modulation
         ``source`` as for the first order (``"slowflow"``, ``"slowflow-sphere"``).
+
+    Raises
+    ------
+    ValueError
+        For invalid input and a release too close to an axis (see :func:`period`).
     """
     first = _sf.predict(kappa, x0, y0, model=model, order=1)
     meta = dict(first.meta)
     meta.update(order=2, second_order_fields=("period", "delta_sigma"))
     if first.period is None:
         return dataclasses.replace(first, meta=meta)
-    T = period(kappa, x0, y0, model=model)
+    T, why = _second_order_period(first.meta["kappa"], first.meta["x0"], first.meta["y0"],
+                                  model, first.period)  # fmt: skip
+    if T is None:
+        meta.update(order=1, second_order_fields=(), order2_fallback=f"order 1 returned: {why}")
+        return dataclasses.replace(first, meta=meta)
     ds = math.copysign(math.pi / T, first.delta_sigma)
     return dataclasses.replace(first, period=float(T), delta_sigma=float(ds), meta=meta)
 
 
-def validity(kappa, x0, y0, *, model: str = "reduced") -> str | None:
-    """``None`` where :func:`predict` has an answer, else the short reason."""
-    reason = _sf.validity(kappa, x0, y0, model=model)
+def validity(kappa, x0, y0, *, model: str = "reduced", strict: bool = False) -> str | None:
+    """``None`` where :func:`predict` has an answer, else the short reason.
+
+    With ``strict=True`` also the first order's strict reasons
+    (:func:`pendulum.theory.slowflow.validity`) and where :func:`predict`
+    falls back to the first order.
+    """
+    reason = _sf.validity(kappa, x0, y0, model=model, strict=strict)
     if reason is not None:
         return reason
     try:
-        period(kappa, x0, y0, model=model)
+        m = predict(kappa, x0, y0, model=model)
     except ValueError as exc:
         return f"invalid input: {exc}"
+    if strict and "order2_fallback" in m.meta:
+        return m.meta["order2_fallback"]
     return None
