@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import re
 import sys
 import warnings
 
@@ -27,8 +28,24 @@ length l), as in the paper; --length converts times to seconds.
 """
 
 
+#: What argparse should read as a negative number, not as an option: also the
+#: exponent form (``--x0 -4e-2``) and ``-inf``, which argparse alone takes for
+#: unknown options ("expected one argument").
+_NEGATIVE_NUMBER = re.compile(
+    r"^-(?:(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|inf|infinity|nan)$", re.IGNORECASE
+)
+
+
 class _Parser(argparse.ArgumentParser):
-    """argparse with one-line errors (exit code 2) instead of usage dumps."""
+    """argparse with one-line errors (exit code 2) instead of usage dumps.
+
+    Negative numbers in every form (``-0.04``, ``-4e-2``, ``-inf``) are
+    values, never options.
+    """
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = _NEGATIVE_NUMBER
 
     def error(self, message):  # noqa: D401 - argparse API
         self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
@@ -94,6 +111,8 @@ def build_parser() -> argparse.ArgumentParser:
                      help="save a figure: trajectory, x(t), y(t) and spectrum")  # fmt: skip
     sim.add_argument("--csv", metavar="CSV", default=None,
                      help="save the trajectory as CSV (t, x, y, vx, vy[, X, vX])")  # fmt: skip
+    sim.add_argument("--force", action="store_true",
+                     help="overwrite --csv and --plot files that exist already")  # fmt: skip
     from .cli_analyse import add_parser as _add_analyse
 
     _add_analyse(sub, parser)  # python -m pendulum analyse FILE --length L
@@ -131,6 +150,29 @@ def _writable(option: str, path: str) -> None:
         raise ValueError(f"{option} {path!r}: the folder {folder!r} is not writable")
 
 
+def _outputs(named: dict, force: bool, inputs: dict | None = None) -> None:
+    """Refuse two outputs (or an output and an input) that are one file, and a
+    file that exists unless ``force``; ``named`` maps option to path (or None)."""
+    seen = dict(inputs or {})
+    for option, path in named.items():
+        if path is None:
+            continue
+        key = os.path.realpath(path)
+        for other, other_path in seen.items():
+            if os.path.realpath(other_path) == key:
+                raise ValueError(
+                    f"{option} and {other} name the same file {path!r}: one would replace "
+                    "the other; give them different names"
+                )
+        seen[option] = path
+    for option, path in named.items():
+        if path is not None and os.path.exists(path) and not force:
+            raise ValueError(
+                f"{option} {path!r} exists already: pass --force to overwrite it, or give "
+                "another name"
+            )
+
+
 def _check_arguments(args) -> None:
     """Every argument, validated before the run (the package's own messages)."""
     import pendulum
@@ -147,6 +189,8 @@ def _check_arguments(args) -> None:
         _writable("--csv", args.csv)
     if args.plot is not None:
         _writable("--plot", args.plot)
+    _outputs({"--csv": args.csv, "--plot": args.plot}, getattr(args, "force", False))
+    if args.plot is not None:
         from matplotlib.backends.backend_agg import FigureCanvasAgg
 
         kinds = FigureCanvasAgg.get_supported_filetypes()
@@ -234,6 +278,14 @@ def _plot(traj, num, preds, path):
         fig.savefig(path, dpi=120)
 
 
+_NUMPY_SCALAR = re.compile(r"np\.(?:float|int|uint|bool_?)\d*\(([^()]*)\)")
+
+
+def _plain_numbers(text: str) -> str:
+    """``np.float64(0.0)`` as ``0.0``: every number in a message as a plain number."""
+    return _NUMPY_SCALAR.sub(lambda m: m.group(1), text)
+
+
 def _one_line(exc: BaseException) -> str:
     """An exception as one line: its message's first line, or its type."""
     if isinstance(exc, MemoryError):
@@ -241,7 +293,7 @@ def _one_line(exc: BaseException) -> str:
             "not enough memory for this run; shorten --t-max or lower --n "
             "(each sample holds 5 to 7 numbers of 8 bytes)"
         )
-    text = str(exc).strip()
+    text = _plain_numbers(str(exc).strip())
     first = text.splitlines()[0] if text else ""
     if isinstance(exc, ValueError | OSError) and first:
         return first

@@ -79,13 +79,15 @@ def add_parser(sub, parent) -> argparse.ArgumentParser:
                    help="skip the exact-model simulation in the comparison")  # fmt: skip
     p.add_argument("--plot", metavar="PNG", default=None,
                    help="save a figure: record, spectrum with the lines, envelope")  # fmt: skip
+    p.add_argument("--force", action="store_true",
+                   help="overwrite a --plot file that exists already")  # fmt: skip
     p.set_defaults(run=run)
     return p
 
 
 def _check(args) -> None:
     """Every argument, before any work."""
-    from .cli import _writable
+    from .cli import _outputs, _writable
     from .params import check_positive
 
     check_positive("--length", args.length)
@@ -104,6 +106,7 @@ def _check(args) -> None:
         _writable("--plot", args.plot)
         if not args.plot.lower().endswith((".png", ".pdf", ".svg")):
             raise ValueError(f"--plot {args.plot!r}: the file type must be png, pdf or svg")
+        _outputs({"--plot": args.plot}, args.force, inputs={"FILE": args.file})
 
 
 def run(args) -> int:

@@ -46,7 +46,7 @@ from typing import Any
 
 import numpy as np
 
-from .params import check_finite, check_positive
+from .params import check_finite, check_positive, plain
 from .records import Modulation, Trajectory
 from .simulation import DEFAULT_GAMMA
 from .spectral import ModulationWarning, modulation
@@ -123,7 +123,7 @@ def _check_inputs(t, x, y, length, g, scale, rotate, t_release, min_periods):
         k = int(np.flatnonzero(dt <= 0)[0])
         raise ValueError(
             f"t must be strictly increasing (seconds, one value per frame); t[{k + 1}] = "
-            f"{t[k + 1]!r} <= t[{k}] = {t[k]!r}. Sort the rows and drop duplicate frames."
+            f"{plain(t[k + 1])} <= t[{k}] = {plain(t[k])}. Sort the rows and drop duplicate frames."
         )
     length = check_positive("length", length)
     g = check_positive("g", g)
@@ -142,7 +142,7 @@ def _check_inputs(t, x, y, length, g, scale, rotate, t_release, min_periods):
         if t_release > t[0]:
             raise ValueError(
                 f"t_release (the release time, on the clock of t) must satisfy "
-                f"t_release <= t[0] = {t[0]!r}; got {t_release!r}"
+                f"t_release <= t[0] = {plain(t[0])}; got {plain(t_release)}"
             )
     min_periods = check_finite("min_periods", min_periods)
     if min_periods < 1:

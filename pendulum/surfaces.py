@@ -30,6 +30,7 @@ from .spectral import peaks
 __all__ = [
     "FREQUENCY_SHIFT",
     "PRECESSION",
+    "CIRCLE_DEPTH",
     "planar_frequency_shift",
     "precession_rate",
     "planar_frequencies",
@@ -40,6 +41,10 @@ __all__ = [
 FREQUENCY_SHIFT = {"reduced": 1 / 4, "exact": 1 / 16}
 #: ``p`` in ``rate ≈ p a b`` for Airy's precession, by model.
 PRECESSION = {"reduced": 1 / 2, "exact": 3 / 8}
+#: :func:`precession_rates` measures the rate from the line of the counter-rotating
+#: circle; below this amplitude (relative to the main line) the swing is a circle
+#: to NAFF's precision (about 1e-13 on these records) and there is no rate to measure.
+CIRCLE_DEPTH = 1e-8
 
 
 def _coefficient(table: dict, model: str) -> float:
@@ -121,7 +126,10 @@ def precession_rates(a, b, model: str = "reduced", *, t_max: float | None = None
     each ``(a, b)`` pair; compare with :func:`precession_rate`.
 
     A planar swing (``a = 0`` or ``b = 0``: a segment through the centre)
-    does not precess, by symmetry: its rate is 0 exactly.
+    does not precess, by symmetry: its rate is 0 exactly. A circular swing
+    (on the paraboloid ``a = b`` is an exact circle) has no axes to turn and
+    no second line to measure: it is refused (:data:`CIRCLE_DEPTH`), rather
+    than answered with NAFF's round-off.
 
     Parameters
     ----------
@@ -160,9 +168,22 @@ def precession_rates(a, b, model: str = "reduced", *, t_max: float | None = None
     kwargs.setdefault("n", int(2 * t_max) + 1)
     trajs = simulate_many(0.0, a[swing], 0.0, t_max=t_max, vy0=b[swing], model=model, **kwargs)
     rates = []
-    for tr in trajs:
+    for i, tr in zip(np.flatnonzero(swing), trajs, strict=True):
         stride = max(1, int(round(1.0 / tr.dt)))
-        p = peaks(tr.x[::stride], tr.dt * stride, n=2)
-        rates.append(0.5 * abs(p.frequency[0] - p.frequency[1]))
+        p = peaks(tr.x[::stride], tr.dt * stride, n=4)
+        # The counter-rotating circle: the strongest other line near the carrier
+        # (never a harmonic near 3, nor NAFF's round-off beside the main line).
+        near = [k for k in range(1, len(p)) if abs(p.frequency[k] - p.frequency[0]) < 0.5]
+        k = max(near, key=lambda j: p.amplitude[j], default=None)
+        depth = 0.0 if k is None else float(p.amplitude[k] / p.amplitude[0])
+        if depth < CIRCLE_DEPTH:
+            raise ValueError(
+                f"(a[{i}], b[{i}]) = ({a[i]:g}, {b[i]:g}) swings on a circle: x(t) has no second "
+                f"line to measure a precession by (its relative amplitude is {depth:.2g}, below "
+                f"CIRCLE_DEPTH = {CIRCLE_DEPTH:g}), and a circle has no axes that could turn. "
+                "A nearly circular ellipse precesses at about p a b (precession_rate); give "
+                "b != a"
+            )
+        rates.append(0.5 * abs(p.frequency[0] - p.frequency[k]))
     out[swing] = rates
     return out

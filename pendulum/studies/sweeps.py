@@ -27,9 +27,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..params import check_finite
+from ..params import check_finite, plain
 from ..records import MODULATION_FIELDS, Modulation, Trajectory
-from ..simulation import simulate, simulate_many
+from ..simulation import FailedRun, IntegrationError, simulate, simulate_many
 from ..spectral import ModulationWarning, modulation
 from ..theory import get as get_theory
 from ..theory import names as theory_names
@@ -189,7 +189,7 @@ def _measure(traj: Trajectory, t_need: float) -> Modulation:
         return modulation(rec)
 
 
-def _run_group(points, t_group, model, backend, workers, progress):
+def _run_group(points, t_group, model, backend, workers, progress, keep=False):
     kap, a, b = (np.array([p[i] for p in points]) for i in range(3))
     n = int(round(t_group / SWEEP_DT)) + 1
     return simulate_many(
@@ -202,13 +202,27 @@ def _run_group(points, t_group, model, backend, workers, progress):
         backend=backend,
         workers=workers,
         progress=progress,
+        keep_failures=keep,
     )
 
 
-def _simulate_and_measure(kappa, x0, y0, t_need, model, backend, workers, progress):
-    """Group the points by record length, integrate each group once, measure."""
+def _where(kappa, x0, y0) -> str:
+    return f"kappa={plain(kappa)}, x0={plain(x0)}, y0={plain(y0)}"
+
+
+def _simulate_and_measure(
+    kappa, x0, y0, t_need, model, backend, workers, progress, keep=False, index=None
+):
+    """Group the points by record length, integrate each group once, measure.
+
+    Returns the records and, per point, why it failed (``None`` where it did not).
+    Without ``keep`` the first failure raises, naming the point (its ``index``
+    in the whole sweep).
+    """
+    index = np.arange(len(t_need)) if index is None else index
     order = np.argsort(t_need)
     results: list[Modulation | None] = [None] * len(t_need)
+    failures: list[str | None] = [None] * len(t_need)
     i = 0
     while i < len(order):
         # one group: record lengths within a factor 1.5 of the group's shortest
@@ -217,13 +231,45 @@ def _simulate_and_measure(kappa, x0, y0, t_need, model, backend, workers, progre
             j += 1
         idx = order[i:j]
         t_group = float(max(t_need[k] for k in idx))
-        trajs = _run_group(
-            [(kappa[k], x0[k], y0[k]) for k in idx], t_group, model, backend, workers, progress
-        )
+        try:
+            trajs = _run_group(
+                [(kappa[k], x0[k], y0[k]) for k in idx], t_group, model, backend, workers,
+                progress, keep,
+            )  # fmt: skip
+        except (IntegrationError, ValueError) as exc:
+            # simulate_many numbers the points of its group: say which point of the sweep
+            k = _group_point(str(exc), idx)
+            if k is None:
+                raise
+            rest = str(exc).split("): ", 1)[-1]
+            where = _where(kappa[k], x0[k], y0[k])
+            raise type(exc)(f"point {index[k]} of the sweep ({where}): {rest}") from exc
         for k, tr in zip(idx, _bar(trajs, progress, "measuring"), strict=True):
-            results[k] = _measure(tr, t_need[k])
+            if isinstance(tr, FailedRun):  # numbered within its group: renumber
+                rest = tr.message.split("): ", 1)[-1]
+                where = _where(kappa[k], x0[k], y0[k])
+                failures[k] = (
+                    f"{type(tr.error).__name__}: point {index[k]} of the sweep ({where}): {rest}"
+                )
+                continue
+            try:
+                results[k] = _measure(tr, t_need[k])
+            except ValueError as exc:
+                why = f"point {index[k]} of the sweep ({_where(kappa[k], x0[k], y0[k])}): {exc}"
+                if not keep:
+                    raise ValueError(why) from exc
+                failures[k] = f"ValueError: {why}"
         i = j
-    return results
+    return results, failures
+
+
+def _group_point(message: str, idx) -> int | None:
+    """The sweep index of ``point i of the sweep`` in a group's error, if it names one."""
+    head = "point "
+    if not message.startswith(head):
+        return None
+    number = message[len(head) :].split(" ", 1)[0]
+    return int(idx[int(number)]) if number.isdigit() and int(number) < len(idx) else None
 
 
 def _bar(items, enabled: bool, desc: str):
@@ -261,6 +307,7 @@ def sweep(
     t_cap: float = T_CAP,
     workers: int | None = None,
     progress: bool | None = None,
+    keep_failures: bool = False,
 ) -> SweepTable:
     """Numerics and theories over a list of parameter points.
 
@@ -302,10 +349,22 @@ def sweep(
         Show progress bars (integration, then measurement). Default: shown
         for a long sweep (:data:`LONG_SWEEP` points or more) run from a
         terminal; pass ``True`` in a notebook.
+    keep_failures : bool
+        ``False`` (default): a point whose integration or measurement fails
+        stops the sweep, with an error that names the point. ``True``: the
+        sweep runs every point; a failed one has no numerics record (``None``)
+        and its error in ``notes["numerics"]``, beside the finished points.
 
     Returns
     -------
     SweepTable
+
+    Raises
+    ------
+    ValueError, IntegrationError
+        For invalid input, and (without ``keep_failures``) for a failing
+        point; the message starts with ``point i of the sweep (kappa=...,
+        x0=..., y0=...)``.
     """
     n_periods = check_finite("n_periods", n_periods)
     if n_periods < 4:
@@ -324,9 +383,18 @@ def sweep(
     values = np.asarray(values, dtype=float).ravel()
     if len(values) != len(kap):
         raise ValueError(f"values must have one entry per point ({len(kap)}); got {len(values)}")
+    if not isinstance(keep_failures, (bool, np.bool_)):
+        raise ValueError(f"keep_failures must be True or False; got {plain(keep_failures)}")
+    keep = bool(keep_failures)
     # validate every point before any work (simulate_many would, later)
-    for k, u, v in zip(kap, a, b, strict=True):
-        simulate(k, u, v, t_max=1.0, n=2, model=model, backend=backend)
+    for i, (k, u, v) in enumerate(zip(kap, a, b, strict=True)):
+        try:
+            simulate(k, u, v, t_max=1.0, n=2, model=model, backend=backend)
+        except (ValueError, IntegrationError) as exc:
+            if keep and isinstance(exc, IntegrationError):
+                continue  # its run fails again below, and is kept as a failure
+            prefix = f"point {i} of the sweep ({_where(k, u, v)}): " if len(kap) > 1 else ""
+            raise type(exc)(prefix + str(exc)) from exc
 
     progress = _show_progress(progress, len(kap))
     preds = _predictors(theories)
@@ -349,13 +417,14 @@ def sweep(
             for i in range(len(kap))
         ]
     )
-    num = _simulate_and_measure(kap, a, b, t_need, model, backend, workers, progress)
+    num, failed = _simulate_and_measure(kap, a, b, t_need, model, backend, workers, progress, keep)
     # further passes: records that hold fewer than n_periods *measured* periods
     for _ in range(MAX_PASSES - 1):
         short = [
             i
             for i, m in enumerate(num)
-            if m.period is not None
+            if m is not None
+            and m.period is not None
             and n_periods * m.period > 1.02 * t_need[i]
             and t_need[i] < t_cap
         ]
@@ -365,15 +434,16 @@ def sweep(
         t_new = np.array(
             [record_length(num[i].period, kap[i], n_periods, t_min, t_cap) for i in idx]
         )
-        redo = _simulate_and_measure(
-            kap[idx], a[idx], b[idx], t_new, model, backend, workers, progress
+        redo, redo_failed = _simulate_and_measure(
+            kap[idx], a[idx], b[idx], t_new, model, backend, workers, progress, keep, idx
         )
-        for i, t, m in zip(idx, t_new, redo, strict=True):
-            num[i], t_need[i] = m, t
+        for i, t, m, f in zip(idx, t_new, redo, redo_failed, strict=True):
+            num[i], t_need[i], failed[i] = m, t, f
     all_records = {"numerics": tuple(num), **records}
     all_notes = {
         "numerics": tuple(
-            _short_note(m, t, n_periods, t_cap) for m, t in zip(num, t_need, strict=True)
+            f if m is None else _short_note(m, t, n_periods, t_cap)
+            for m, t, f in zip(num, t_need, failed, strict=True)
         ),
         **notes,
     }
