@@ -497,7 +497,7 @@ def _measure(x, y, dt, *, n_lines, method, damping, t0, meta, stacklevel) -> Mod
         x, y = x * undo, y * undo
         meta["amplitude_factor_mid"] = math.exp(-damping * (t0 + t_record / 2))
     scale = max(np.max(np.abs(x)), np.max(np.abs(y)))
-    if scale == 0:
+    if scale == 0 or (np.ptp(x) == 0 and np.ptp(y) == 0):  # at rest, perhaps off the origin
         raise ValueError("the bob never moves (x0 = y0 = 0 and no velocity): nothing to analyse")
     moves_x = np.ptp(x) > 1e-12 * scale
     moves_y = np.ptp(y) > 1e-12 * scale
