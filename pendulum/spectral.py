@@ -360,12 +360,20 @@ def modulation(
     ------
     ValueError
         For a non-finite sample (naming the array and index), a record too
-        short, a bob that never moves, or a damped record too long.
+        short, a bob that never moves, a damped record too long, or a record
+        whose sample times are not evenly spaced
+        (:meth:`~pendulum.records.Trajectory.check_clock`: resample it first).
 
     Warns
     -----
     ModulationWarning
         If the record holds fewer than two modulation periods.
+
+    Notes
+    -----
+    The mean of each coordinate is removed first, and no line within
+    :data:`ZERO_LINE_BINS` frequency resolutions of zero is taken as a line
+    (see :func:`modulation_of`).
 
     See Also
     --------
