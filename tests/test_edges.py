@@ -177,14 +177,14 @@ def test_the_paper_release_is_inside_the_assumptions():
 # -------------------------------------------- precession at the circular limit
 def test_precession_of_a_near_circle_is_airys():
     a, b = 0.05, 0.0495
-    measured = studies.precession_rates(a, b)
+    measured = studies.precession_rates(a, b, t_max=10000.0)  # 2.5 precession periods
     assert measured[0] == pytest.approx(0.5 * a * b, rel=0.02)  # ab/2 on the paraboloid
 
 
 def test_precession_of_a_circle_is_refused():
     """The paraboloid's circle (a = b) is exact: no second line, no rate, no round-off answer."""
     with pytest.raises(ValueError, match="circle") as info:
-        studies.precession_rates([0.05, 0.05], [0.0495, 0.05])
+        studies.precession_rates([0.05, 0.05], [0.0495, 0.05], t_max=10000.0)
     assert "a[1], b[1]" in str(info.value)
 
 
