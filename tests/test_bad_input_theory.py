@@ -230,7 +230,7 @@ def test_paper_formulas_are_finite_or_say_why(kappa, x0, y0):
     th = theory.get("multiscale")
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        reason = th.validity(kappa, x0, y0)
+        reason = th.validity(kappa, x0, y0, strict=False)  # refusals only, as predict's
         try:
             m = multiscale.predict(kappa, x0, y0)
         except ValueError as exc:

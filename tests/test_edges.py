@@ -158,8 +158,8 @@ def test_order_two_near_the_separatrix_refuses():
 )
 def test_the_paper_formulas_flag_their_assumptions(release, phrase):
     ms = theory.get("multiscale")
-    assert ms.validity(*release) is None  # they answer ...
-    assert phrase in ms.validity(*release, strict=True)  # ... outside their assumptions
+    assert ms.validity(*release, strict=False) is None  # they answer ...
+    assert phrase in ms.validity(*release)  # ... and by default validity says they fail here
 
 
 def test_the_paper_formulas_beyond_their_ordering_are_far_off():

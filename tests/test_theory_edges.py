@@ -103,7 +103,7 @@ def test_the_flags_are_where_the_paper_formulas_fail(checked):
     for kappa, x0, y0 in _points()[:60]:
         ms = theory.get("multiscale")
         if (
-            ms.validity(kappa, x0, y0) is not None
+            ms.validity(kappa, x0, y0, strict=False) is not None
             or ms.validity(kappa, x0, y0, strict=True) is None
         ):
             continue  # no answer at all, or inside the assumptions

@@ -111,15 +111,15 @@ class Theory:
         """
         return self._impl().theory_trajectory(kappa, x0, y0, t, **self.options)
 
-    def validity(self, kappa, x0, y0, *, strict: bool = False) -> str | None:
-        """``None`` when the theory gives an answer at this point, else why not (short).
+    def validity(self, kappa, x0, y0, *, strict: bool = True) -> str | None:
+        """``None`` where the theory applies at this point, else why not (short).
 
-        With ``strict=True``, also why not where the theory answers but its own
-        assumptions fail (the ordering of the expansion, a root far from the
-        release, a series that lost precision): where ``strict=True`` says
-        nothing, the prediction is within the theory's stated ``PERIOD_RTOL``
-        of a simulation (``tests/test_theory_edges.py`` checks it on random
-        releases). ``strict=False`` (default) keeps the first meaning only.
+        By default (``strict=True``) it says why not both where the theory gives no
+        answer and where it answers but its own assumptions fail (the ordering of the
+        expansion, a root far from the release, a series that lost precision): where
+        it says nothing, the prediction is within the theory's stated ``PERIOD_RTOL``
+        of a simulation (``tests/test_theory_edges.py`` checks it on random releases).
+        ``strict=False`` answers only "does :meth:`predict` give an answer here?".
         """
         return self._impl().validity(kappa, x0, y0, strict=strict, **self.options)
 
