@@ -97,6 +97,9 @@ def build_parser() -> argparse.ArgumentParser:
     from .cli_analyse import add_parser as _add_analyse
 
     _add_analyse(sub, parser)  # python -m pendulum analyse FILE --length L
+    from .cli_track import add_parser as _add_track
+
+    _add_track(sub, parser)  # python -m pendulum track VIDEO
     return parser
 
 

@@ -55,7 +55,7 @@ def add_parser(sub, parent) -> argparse.ArgumentParser:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.error = parent.error  # one-line errors for the sub-command too
-    p.add_argument("file", metavar="FILE", help="Tracker text export (tab, comma or semicolon)")
+    p.add_argument("file", metavar="FILE", help="Tracker text export, or a video (MP4, MOV)")
     p.add_argument("--length", type=_float("--length"), required=True,
                    help="pendulum length in metres, suspension to the bob's centre")  # fmt: skip
     p.add_argument("--g", type=_float("--g"), default=9.81,
@@ -109,14 +109,19 @@ def _check(args) -> None:
 def run(args) -> int:
     """The ``analyse`` command; errors propagate to :mod:`pendulum.cli` (exit 2)."""
     from . import lab, lab_report
+    from .cli_track import for_analyse
     from .experiment import analyse
     from .tracker import load_csv
+    from .video import is_video
 
     _check(args)
     cols = tuple(c.strip() for c in args.columns.split(","))
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        track = load_csv(args.file, columns=cols, track=args.track, fps=args.fps)
+        if is_video(args.file):  # a video: track it first, then as with a Tracker file
+            track = for_analyse(args)
+        else:
+            track = load_csv(args.file, columns=cols, track=args.track, fps=args.fps)
         mod = analyse(
             track.t, track.x, track.y, length=args.length, g=args.g, scale=args.scale,
             rotate=args.rotate, t_release=args.t_release, model=args.model, gamma=args.gamma,
