@@ -37,21 +37,27 @@ Calibration
 
 Camera tilt
     If the phone is tilted by an angle ``β`` from square to the plane of
-    motion, the plane is seen foreshortened by ``cos β`` across the tilt axis
-    (and, with the perspective, by a keystone of relative size
-    ``(r/D) tan β`` over a swing of radius ``r`` at distance ``D``). The map
-    from the plane to the image is then (to first order) linear and constant
-    in time, so **every line of the spectrum keeps its frequency**: the
-    modulation period and the detuning from which κ is measured are not
-    changed. What changes are the amplitudes (by a factor between ``cos β``
-    and 1, i.e. at most ``β²/2``: 0.4 % at 5°, 1.5 % at 10°), which enter κ
-    only through the amplitude correction of :func:`pendulum.experiment.infer_kappa`,
-    itself of relative size ``O(x0², y0²)``; the resulting error in κ is of
-    order ``(β²/2) · 2 y0² / (κ)`` relative, below 0.1 % for β = 5°, κ = 0.05
-    and y0 = 0.1 l. The keystone adds combination lines of relative amplitude
-    ``(r/D) tan β`` (at ``2σ``, ``σ_x ± σ_y``) that lie far from the two main
-    lines and do not move them. ``tests/test_video_tilt.py`` checks the
-    claim on a record seen through a tilted camera.
+    motion, a pinhole camera at a distance ``D`` maps the plane onto the image
+    by a constant offset, a *linear* map whose scales along and across the
+    tilt axis differ by the factor ``cos β``, and a keystone of relative size
+    ``(r/D) tan β`` over a swing of radius ``r`` (:func:`tilted_camera`
+    derives it). A linear map that is constant in time keeps the frequency of
+    every spectral line; what it changes is (i) the amplitudes, by factors
+    between ``1/cos β`` and ``1/cos² β`` (a ruler across the tilt axis absorbs
+    the first), which enter κ through the slow flow's amplitude correction;
+    and (ii), when the tilt axis is skew to the rod's axes, the angle between
+    the directions in which the two main lines swing, so that no rotation
+    separates them: each component keeps a trace ``~ (1 − cos β)`` of the
+    other line, which moves the measured frequencies slightly. Both effects
+    are of order ``1 − cos β ≈ β²/2``: on the record of
+    ``tests/test_video_tilt.py`` (κ = 0.05, release (0.03, 0.06) l, 180 s)
+    ``δκ/κ ≈ 0.1 (1 − cos β)`` for a tilt about a rod axis and
+    ``≈ 0.22 (1 − cos β)`` about a skew one, ``δT/T`` 0 and
+    ``≈ −0.16 (1 − cos β)``: below 0.1 % at 5°, about 0.3 % at 10°. Keep the
+    phone level within 5° (a spirit-level app, or the phone lying on a
+    glass plate), or measure the tilt and take it into the error budget. The
+    keystone's combination lines (at ``2σ`` and ``σ_x ± σ_y``) lie far from
+    the main lines and do not move them.
 
 The output is the Tracker text layout that :func:`pendulum.tracker.load_csv`
 reads (:meth:`VideoTrack.to_tracker`), with a column ``quality`` per frame
@@ -77,6 +83,7 @@ __all__ = [
     "frames",
     "track_video",
     "scale_from_ruler",
+    "tilted_camera",
     "MAX_LOST",
 ]
 
@@ -265,6 +272,60 @@ def scale_from_ruler(p1, p2, length: float) -> float:
             f"ruler points must be at least 1 pixel apart; got {p1!r} and {p2!r} ({d:.3g} px)"
         )
     return length / d
+
+
+def tilted_camera(x, y, tilt: float, *, axis: float = 0.0, distance: float = 1.5):
+    """The image of points ``(x, y)`` of the plane of motion in a tilted pinhole camera.
+
+    The camera looks up (or down) at the plane from ``distance`` metres; its
+    optical axis is turned by ``tilt`` (radians) from the plane's normal, about
+    the in-plane line through the rest position at the angle ``axis`` (radians)
+    from ``x``. The focal length equals ``distance``, so a square camera
+    (``tilt = 0``) gives back ``(x, y)``. With ``a`` along the tilt axis and
+    ``b`` across it, ``ε = b / distance``:
+
+    .. math::
+
+        u = \\frac{a}{\\cos\\beta - \\varepsilon\\sin\\beta}
+          = \\frac{a}{\\cos\\beta}\\,(1 + \\varepsilon\\tan\\beta + \\dots),\\qquad
+        v = D\\tan(\\beta + \\arctan\\varepsilon)
+          = D\\tan\\beta + \\frac{b}{\\cos^2\\beta}\\,(1 + \\varepsilon\\tan\\beta + \\dots),
+
+    a constant offset, a linear map whose two scales differ by the factor
+    ``cos β``, and a keystone of relative size ``(b/D) tan β`` (see the
+    module's *Camera tilt*). The offset ``D tan β`` is removed here.
+
+    Parameters
+    ----------
+    x, y : array_like
+        Positions in the plane, m (rest position at the origin).
+    tilt : float
+        The camera's tilt β in radians, ``|tilt| < π/2``.
+    axis : float
+        Direction of the tilt axis in the plane, radians from ``x``.
+    distance : float
+        From the lens to the plane, m, ``> 0``.
+
+    Returns
+    -------
+    (u, v) : ndarray
+        Image positions (in metres at the plane's scale on the optical axis),
+        in the camera's axes turned with the tilt axis back to ``x``.
+    """
+    from .params import check_finite, check_positive
+
+    tilt = check_finite("tilt", tilt)
+    if not abs(tilt) < math.pi / 2:
+        raise ValueError(f"tilt must satisfy |tilt| < pi/2 (radians); got {tilt!r}")
+    axis = check_finite("axis", axis)
+    D = check_positive("distance", distance)
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    c, s = math.cos(axis), math.sin(axis)
+    a, b = c * x + s * y, -s * x + c * y
+    eps = b / D
+    u = a / (math.cos(tilt) - eps * math.sin(tilt))
+    v = D * (np.tan(tilt + np.arctan(eps)) - math.tan(tilt))
+    return c * u - s * v, s * u + c * v
 
 
 # ================================================================ tracking
