@@ -29,6 +29,7 @@ parts:
           - file: book/exercises/07_your_apparatus
       - file: book/08_your_pendulum
         sections:
+          - file: book/08b_phone_video # 8.1: from a phone's video to kappa, without Tracker
           - file: book/exercises/08_your_record
   - caption: Interactive
     chapters:

@@ -607,7 +607,13 @@ def track_video(
 
 
 def _locate(luma, bg, state, ndimage):
-    """The bob near its predicted place: (row, col, total weight) or None (lost)."""
+    """The bob near its predicted place: (row, col, total weight) or None (lost).
+
+    The region of interest around the predicted place is thresholded at half the bob's
+    contrast; of its blobs of about the bob's size, the nearest to the prediction is
+    cleaned (a 3x3 opening cuts the string) in its own bounding box only, which keeps
+    the work per frame proportional to the bob's size.
+    """
     R, C, pol = state["R"], state["C"], state["pol"]
     H, W = bg.shape
     hist = state["hist"]
@@ -625,31 +631,55 @@ def _locate(luma, bg, state, ndimage):
         return None
     img = luma[r0:r1_, c0:c1_].astype(np.float32)
     b = bg[r0:r1_, c0:c1_]
-    gain = float(np.median(img) / max(float(np.median(b)), 1e-6))
-    d = pol * (img - gain * b)
-    core = ndimage.binary_opening(d > 0.5 * C, structure=np.ones((3, 3), bool))
-    lab, comps = _components(core, ndimage)
+    step = max(1, int(min(img.shape) // 48))  # the lighting gain from a sample of pixels
+    gain = float(np.median(img[::step, ::step])) / max(float(np.median(b[::step, ::step])), 1e-6)
+    d = img - gain * b
+    if pol < 0:
+        np.negative(d, out=d)
+    lab, n = ndimage.label(d > 0.5 * C)
+    if n == 0:
+        return None
     area0 = math.pi * R * R
-    good = [
-        (math.hypot(r + r0 - pr, c + c0 - pc), i)
-        for i, area, (r, c) in comps
-        if 0.3 * area0 <= area <= 3.0 * area0
-    ]
+    areas = np.bincount(lab.ravel(), minlength=n + 1)
+    boxes = ndimage.find_objects(lab)
+    good = []
+    for i in np.nonzero((areas >= 0.3 * area0) & (areas <= 4.0 * area0))[0]:
+        if i == 0:
+            continue
+        sr, sc = boxes[i - 1]
+        dist = math.hypot(
+            (sr.start + sr.stop - 1) / 2 + r0 - pr, (sc.start + sc.stop - 1) / 2 + c0 - pc
+        )
+        good.append((dist, int(i)))
     if not good:
         return None
     _, i = min(good)
-    blob = lab == i
-    rows, cols = np.nonzero(blob)
-    if (rows.min() == 0 and r0 == 0) or (rows.max() == lab.shape[0] - 1 and r1_ == H) or (
-        cols.min() == 0 and c0 == 0) or (cols.max() == lab.shape[1] - 1 and c1_ == W):  # fmt: skip
+    sr, sc = boxes[i - 1]
+    m = 3  # margin: the rim's partial pixels and the dilation below
+    ra, rb = max(sr.start - m, 0), min(sr.stop + m, lab.shape[0])
+    ca, cb = max(sc.start - m, 0), min(sc.stop + m, lab.shape[1])
+    core = ndimage.binary_opening(lab[ra:rb, ca:cb] == i, structure=np.ones((3, 3), bool))
+    sub, k = ndimage.label(core)
+    if k == 0:
+        return None
+    if k > 1:  # the opening cut off pieces (of the string): keep the largest
+        core = sub == (np.argmax(np.bincount(sub.ravel())[1:]) + 1)
+    area = int(core.sum())
+    if not 0.3 * area0 <= area <= 3.0 * area0:
+        return None
+    rows = np.nonzero(core.any(axis=1))[0]
+    cols = np.nonzero(core.any(axis=0))[0]
+    top, bottom = rows[0] + ra + r0, rows[-1] + ra + r0
+    left, right = cols[0] + ca + c0, cols[-1] + ca + c0
+    if top == 0 or left == 0 or bottom == H - 1 or right == W - 1:
         return None  # touches the frame's edge: partly outside, its centroid would be biased
-    support = ndimage.binary_dilation(blob, iterations=2)
-    w = np.clip(d / C, 0.0, 1.0) * support
+    support = ndimage.binary_dilation(core, iterations=2)
+    w = np.clip(d[ra:rb, ca:cb] / C, 0.0, 1.0) * support
     wsum = float(w.sum())
     if wsum <= 0:
         return None
-    rr = np.arange(r0, r1_, dtype=np.float64)
-    cc = np.arange(c0, c1_, dtype=np.float64)
+    rr = np.arange(ra + r0, rb + r0, dtype=np.float64)
+    cc = np.arange(ca + c0, cb + c0, dtype=np.float64)
     row = float(w.sum(axis=1) @ rr) / wsum
     col = float(w.sum(axis=0) @ cc) / wsum
     return row, col, wsum

@@ -262,7 +262,7 @@ def render_video(
                 gain = 1.0 + drift * (math.sin(2 * math.pi * t[k] / 17.0) + tt - 0.5)
                 frame = img * (255.0 * gain)
                 if noise > 0:
-                    frame = frame + rng.normal(0.0, noise, frame.shape)
+                    frame += noise * rng.standard_normal(frame.shape, dtype=np.float32)
                 frame8 = np.clip(np.rint(frame), 0, 255).astype(np.uint8)
                 vf = av.VideoFrame.from_ndarray(frame8, format="gray")
                 vf = vf.reformat(format="yuv420p")
