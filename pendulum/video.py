@@ -583,7 +583,8 @@ def track_video(
                 cols.append(c)
                 rows.append(r)
                 quals.append(float(min(s, 1 / s)) if s > 0 else 0.0)
-                state["hist"] = (state["hist"] + [(r, c)])[-2:]
+                # after a gap the last position is stale: predict from this one alone
+                state["hist"] = [(r, c)] if state["lost"] else (state["hist"] + [(r, c)])[-2:]
                 state["lost"] = 0
             bar.update(1)
     t_arr = np.asarray(ts)
