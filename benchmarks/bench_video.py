@@ -83,13 +83,15 @@ def main(argv=None) -> int:
         rate = "" if name.startswith("(b)") else f"{n / w:>10.1f}{n / c:>10.1f}"
         print(f"{name:<42}{w:>9.2f}{c:>9.2f}{rate}")
     print(f"tracking error: {rms:.3f} px rms, lost in {tr.lost_fraction:.1%} of the frames")
+    # the background decodes the first 20 s: the whole of a shorter clip, so scale it up
+    bg_scale = 20.0 / min(20.0, args.seconds)
     for label, t_bg, t_tr in (("wall", w_bg, w_tr), ("CPU", c_bg, c_tr)):
         fps_track = n / t_tr
-        ten = t_bg + TEN_MINUTES * FPS / fps_track
+        ten = t_bg * bg_scale + TEN_MINUTES * FPS / fps_track
         print(
             f"[{label}] real-time factor (c) / {FPS:g} fps = {fps_track / FPS:.2f}x (goal >= 1x); "
             f"a 10-minute 720p video: {ten:.0f} s, {ten / TEN_MINUTES:.2f} of its "
-            f"{TEN_MINUTES:.0f} s (extrapolated: (b) + 18000 frames / (c))"
+            f"{TEN_MINUTES:.0f} s (extrapolated: (b) over 20 s + 18000 frames / (c))"
         )
     return 0
 
