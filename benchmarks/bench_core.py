@@ -86,7 +86,7 @@ def main(argv=None):
     else:
         ref_traj = pendulum.simulate(KAPPA, X0, Y0, T_MAX, backend="scipy", tol=1e-13)
     ref = pendulum.modulation(ref_traj)
-    ours(backend)  # warm-up: compile once, JIT nafflib's numba kernels
+    ours(backend)  # warm-up: compile the heyoka integrator once
 
     t_a, (sx_a, ds_a) = timed(lambda: ours(backend), args.repeat)
     t_b, (sx_b, ds_b) = timed(baseline, 1)

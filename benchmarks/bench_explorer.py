@@ -49,7 +49,7 @@ def main() -> None:
     w0, c0 = time.perf_counter(), time.process_time()
     ex = Explorer()
     print(
-        f"first Explorer() (compiles the integrator, JIT of NAFF): "
+        f"first Explorer() (compiles the integrator): "
         f"wall {time.perf_counter() - w0:.2f} s, cpu {time.process_time() - c0:.2f} s"
     )
     print()

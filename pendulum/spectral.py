@@ -2,8 +2,8 @@
 
 * :func:`spectrum` — a Hann-windowed FFT amplitude spectrum, for figures.
 * :func:`peaks` — precise line frequencies, amplitudes and phases by the
-  Numerical Analysis of Fundamental Frequencies (NAFF, Laskar's method, via
-  the ``nafflib`` package), with an FFT fallback (``method="fft"``).
+  Numerical Analysis of Fundamental Frequencies (NAFF, Laskar's method, in
+  :mod:`pendulum.naff`), with an FFT fallback (``method="fft"``).
 * :func:`modulation` — the paper's quantities σ_x, σ_x′, σ_y, σ_y′, Δσ, ζ_x,
   ζ_y and T from a trajectory, as a :class:`~pendulum.records.Modulation`.
 * :func:`modulation_of` — the same from bare arrays ``x``, ``y`` sampled every
@@ -160,13 +160,13 @@ def spectrum(traj: Trajectory, component: str = "x", *, pad: int = 4) -> Spectru
 
 
 def _naff_lines(x: np.ndarray, n: int):
-    import nafflib
+    from . import naff as _naff  # looked up per call: tests swap in the nafflib oracle
 
     # Scale to unit peak first: NAFF squares the signal, which overflows for
     # amplitudes near 1e300 and loses precision near 1e-300.
     scale = float(np.max(np.abs(x)))
     # Complex NAFF on the real signal finds the +/- pairs; combine them.
-    amps, freqs = nafflib.naff((x / scale).astype(complex), num_harmonics=2 * n + 1)
+    amps, freqs = _naff.naff((x / scale).astype(complex), 2 * n + 1)
     amps, freqs = np.asarray(amps) * scale, np.asarray(freqs)
     dc = 0.01 / len(x)  # far below the resolution 1/N (cycles per sample)
     out_f, out_c = [], []
@@ -223,7 +223,7 @@ def peaks(signal, dt: float, *, n: int = 4, method: str = "naff") -> Peaks:
     n : int
         Number of lines to return (strongest first), ``>= 1``.
     method : {"naff", "fft"}
-        ``"naff"`` (default) uses ``nafflib``: a Hann window of order 2 and
+        ``"naff"`` (default) uses :func:`pendulum.naff.naff`: a Hann window of order 2 and
         Newton refinement of each line, subtracting it before seeking the next.
         For well separated lines over a record of ``N`` samples the frequency
         error falls far below the FFT's resolution ``2π/(N dt)``: about
@@ -236,7 +236,8 @@ def peaks(signal, dt: float, *, n: int = 4, method: str = "naff") -> Peaks:
     Returns
     -------
     Peaks
-        Lines sorted by decreasing amplitude, frequencies in ``[0, π/dt]``.
+        Lines sorted by decreasing amplitude (amplitudes equal to within 1e-12
+        of the strongest by increasing frequency), frequencies in ``[0, π/dt]``.
         A non-zero mean is a line at frequency 0 with the mean's magnitude
         (NAFF; the FFT method removes the mean).
 
@@ -261,7 +262,10 @@ def peaks(signal, dt: float, *, n: int = 4, method: str = "naff") -> Peaks:
         q, c = _fft_lines(x, n)
     else:
         raise ValueError(f"method must be 'naff' or 'fft'; got {method!r}")
-    order = np.argsort(-np.abs(c))
+    # Strongest first. Amplitudes equal to 1e-12 of the strongest line cannot be ranked
+    # at NAFF's precision (their order would hang on round-off): those go by frequency.
+    amp = np.abs(c)
+    order = np.lexsort((q, -np.round(amp * (1e12 / amp.max()))))
     q, c = q[order], c[order]
     return Peaks(
         frequency=2 * np.pi * q / dt, amplitude=np.abs(c), phase=np.angle(c), method=method
