@@ -38,7 +38,7 @@ export PYTHONUNBUFFERED := 1
 # (say, no browser test written yet), reported on its own line. $(1): pytest args, $(2): name.
 pytest_may_be_empty = $(PYTEST) $(1) || { rc=$$?; if [ $$rc -eq 5 ]; then echo "make: $(2): no tests collected (none written yet)"; else exit $$rc; fi; }
 
-.PHONY: help install book test test-unit test-no-heyoka test-exercises test-browser \
+.PHONY: help install book book-force test test-unit test-no-heyoka test-exercises test-browser \
         check-html bench lint format exercises clean distclean
 
 help:
@@ -77,17 +77,47 @@ upgrade:
 	@echo "Upgraded to the newest versions with wheels: run 'make test' and 'make book'"
 	@echo "on the new lock (git diff requirements*.txt) before committing it."
 
+# Cached execution (_config.yml: execute_notebooks: cache, in $(BOOK_CACHE)): a page is
+# executed again only when its code cells changed, or when the package changed: the
+# stamp $(BOOK_CACHE)/pendulum.sha256 holds a hash of pendulum/ (its .py files and data)
+# and pyproject.toml, and a different hash wipes the cache, so every page runs again.
+# `make book-force`, and `make book` under CI (CI set, as .ci/run has it), wipe it first:
+# every page is executed on every CI build.
+BOOK_CACHE := _build/.jupyter_cache
+PACKAGE_HASH = $(shell { find pendulum -type f ! -path '*/__pycache__/*' ! -name '*.pyc' -print0 \
+	| LC_ALL=C sort -z | xargs -0 sha256sum; sha256sum pyproject.toml; } | sha256sum | cut -d' ' -f1)
+BOOK_FORCE ?= $(if $(CI),1,)
+
 book: $(STAMP)
+	@hash="$(PACKAGE_HASH)"; stamp="$(BOOK_CACHE)/pendulum.sha256"; \
+	if [ -n "$(BOOK_FORCE)" ]; then \
+	  echo "make book: executing every page (BOOK_FORCE=$(BOOK_FORCE))"; rm -rf $(BOOK_CACHE); \
+	elif [ -d $(BOOK_CACHE) ] && [ "$$(cat $$stamp 2>/dev/null)" != "$$hash" ]; then \
+	  echo "make book: pendulum/ changed since the cached run: executing every page"; \
+	  rm -rf $(BOOK_CACHE); \
+	fi; \
+	mkdir -p $(BOOK_CACHE) && echo "$$hash" > $$stamp
 	$(BIN)/jupyter-book build . --all $(JB_FLAGS)
 	@echo
 	@echo "The book is in _build/html/: open _build/html/index.html in a browser,"
 	@echo "or serve it with: $(PY) -m http.server -d _build/html 8000"
 
+book-force:
+	$(MAKE) book BOOK_FORCE=1
+
 # ------------------------------------------------------------------ tests
+# The suites run their tests in parallel (pytest-xdist, one worker per core; the files
+# are independent, and --dist loadfile keeps each file's module fixtures in one worker,
+# computed once). TEST_WORKERS=0 runs everything in one process (for debugging, -x, pdb).
+# Every run lists its slowest tests (--durations).
+TEST_WORKERS ?= auto
+XDIST = $(if $(filter 0,$(TEST_WORKERS)),,-n $(TEST_WORKERS) --dist $(1))
+DURATIONS ?= --durations=12
+
 test: test-unit test-no-heyoka test-exercises test-browser
 
 test-unit: $(STAMP)
-	$(PYTEST) -m "not browser and not html" --ignore=tests/html
+	$(PYTEST) $(call XDIST,loadfile) $(DURATIONS) -m "not browser and not html" --ignore=tests/html
 
 # The package must work without heyoka: tests/hide_heyoka/heyoka.py shadows it.
 # Every test marked `simulates` runs again on the scipy fallback (tests marked
@@ -97,17 +127,17 @@ NO_HEYOKA_MARKS := not browser and not html and not scipy_slow
 test-no-heyoka: $(STAMP)
 	$(NO_HEYOKA) $(PY) -c \
 	  'import pendulum; b = pendulum.available_backends(); assert b == ("scipy",), b; print("heyoka hidden; backends:", b)'
-	$(NO_HEYOKA) $(PYTEST) -p no:cacheprovider -m "simulates and $(NO_HEYOKA_MARKS)" \
-	  --ignore=tests/html --ignore=tests/browser tests
+	$(NO_HEYOKA) $(PYTEST) $(call XDIST,loadfile) $(DURATIONS) -p no:cacheprovider \
+	  -m "simulates and $(NO_HEYOKA_MARKS)" --ignore=tests/html --ignore=tests/browser tests
 ifneq ($(CORE_TESTS),)
-	@$(NO_HEYOKA) $(call pytest_may_be_empty,-p no:cacheprovider -m "not simulates and $(NO_HEYOKA_MARKS)" $(CORE_TESTS),test-no-heyoka (core tests not marked simulates))
+	@$(NO_HEYOKA) $(call pytest_may_be_empty,$(call XDIST,loadfile) -p no:cacheprovider -m "not simulates and $(NO_HEYOKA_MARKS)" $(CORE_TESTS),test-no-heyoka (core tests not marked simulates))
 endif
 
 test-exercises: $(STAMP)
 ifeq ($(EXERCISES),)
 	@echo "make: test-exercises: no notebooks in book/exercises/ yet"
 else
-	$(PYTEST) $(NBVAL_FLAGS) -p no:cacheprovider \
+	$(PYTEST) $(NBVAL_FLAGS) $(call XDIST,loadscope) -p no:cacheprovider \
 	  $(if $(wildcard book/exercises/nbval_sanitize.cfg),--nbval-sanitize-with book/exercises/nbval_sanitize.cfg) \
 	  $(EXERCISES)
 endif

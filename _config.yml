@@ -28,7 +28,11 @@ exclude_patterns:
   - "*.egg-info"
 
 execute:
-  execute_notebooks: force # every page runs on every build: the book is a test of the package
+  # Cached: a page runs again when its code cells change, and every page runs again when
+  # the package's source changes (make book wipes the cache on a new hash of pendulum/;
+  # see the Makefile). CI and `make book-force` execute every page: the book is a test
+  # of the package.
+  execute_notebooks: cache
   timeout: 600 # seconds per cell
   raise_on_error: true # a failing cell fails the build
   allow_errors: false

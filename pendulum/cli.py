@@ -180,9 +180,30 @@ def _record_length(args) -> float:
     return record_length(T, args.kappa, n_periods=N_PERIODS)
 
 
+def _heyoka_without_sympy(backend: str) -> None:
+    """Import heyoka before the package does, without its optional SymPy bridge.
+
+    heyoka imports SymPy, when it can, for ``heyoka.from_sympy``/``to_sympy``, which
+    this package never calls; nothing else on the command line's path needs SymPy, and
+    importing it is a third of heyoka's import time, about 0.3 s of every run. The
+    package's own import of heyoka (``pendulum.simulation``) then finds the module
+    loaded. SymPy itself stays importable afterwards.
+    """
+    if backend == "scipy" or "heyoka" in sys.modules or "sympy" in sys.modules:
+        return
+    sys.modules["sympy"] = None  # an import of sympy raises ImportError meanwhile
+    try:
+        import heyoka  # noqa: F401
+    except Exception:  # not installed or hidden: simulation reports it as usual
+        pass
+    finally:
+        del sys.modules["sympy"]
+
+
 def _simulate(args):
     import pendulum
 
+    _heyoka_without_sympy(args.backend)
     _check_arguments(args)
     t_max = _record_length(args)
     print(f"pendulum: integrating to t_max={t_max:g} (Ctrl-C stops)", flush=True)
