@@ -88,6 +88,8 @@ PACKAGE_HASH = $(shell { find pendulum -type f ! -path '*/__pycache__/*' ! -name
 	| LC_ALL=C sort -z | xargs -0 sha256sum; sha256sum pyproject.toml; } | sha256sum | cut -d' ' -f1)
 BOOK_FORCE ?= $(if $(CI),1,)
 
+# A build that executed every page records its seconds in _build/book-seconds-full
+# (benchmarks/bench_startup.py compares a cached rebuild with it).
 book: $(STAMP)
 	@hash="$(PACKAGE_HASH)"; stamp="$(BOOK_CACHE)/pendulum.sha256"; \
 	if [ -n "$(BOOK_FORCE)" ]; then \
@@ -96,8 +98,13 @@ book: $(STAMP)
 	  echo "make book: pendulum/ changed since the cached run: executing every page"; \
 	  rm -rf $(BOOK_CACHE); \
 	fi; \
-	mkdir -p $(BOOK_CACHE) && echo "$$hash" > $$stamp
-	$(BIN)/jupyter-book build . --all $(JB_FLAGS)
+	full=; [ -d $(BOOK_CACHE) ] || full=1; \
+	mkdir -p $(BOOK_CACHE) && echo "$$hash" > $$stamp; \
+	start=$$(date +%s); \
+	$(BIN)/jupyter-book build . --all $(JB_FLAGS) || exit $$?; \
+	secs=$$(( $$(date +%s) - start )); \
+	if [ -n "$$full" ]; then echo "$$secs full" > _build/book-seconds-full; fi; \
+	echo "make book: built in $$secs s ($${full:+every page executed}$${full:-cached execution})"
 	@echo
 	@echo "The book is in _build/html/: open _build/html/index.html in a browser,"
 	@echo "or serve it with: $(PY) -m http.server -d _build/html 8000"

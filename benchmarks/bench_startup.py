@@ -13,12 +13,12 @@ average is printed.
     (3) the first ``pendulum.modulation`` in a fresh process against a repeated
         call in the same process. Goal: ratio <= 10 (no compile on first use).
     (4) the book: a cached rebuild with one page re-executed against the full
-        build, when a built book and its execution cache exist (see bench_book in
-        this file); skipped otherwise.
+        build recorded by the last ``make book`` that executed every page (CI's);
+        skipped when there is none.
 
 Never fails on timing: it prints the ratios and the goals.
 
-Run: python benchmarks/bench_startup.py [--repeat N] [--book]
+Run: python benchmarks/bench_startup.py [--repeat N] [--no-book]
 """
 
 from __future__ import annotations
@@ -74,7 +74,7 @@ def load() -> str:
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3, help="runs of each process (median kept)")
-    ap.add_argument("--book", action="store_true", help="also time a cached book rebuild")
+    ap.add_argument("--no-book", action="store_true", help="skip the cached book rebuild")
     args = ap.parse_args(argv)
     print(f"cpus {os.cpu_count()}, load average {load()}")
 
@@ -95,10 +95,10 @@ def main(argv=None) -> None:
     print(f"(3) modulation, first call in a fresh process: {first * 1e3:.1f} ms; repeated: "
           f"{again * 1e3:.1f} ms; ratio = {first / again:.1f}   (goal <= 10)")  # fmt: skip
 
-    if args.book:
-        bench_book()
+    if args.no_book:
+        print("(4) book rebuild: not timed (--no-book)")
     else:
-        print("(4) book rebuild: not timed (pass --book; make bench does after make book)")
+        bench_book()
     print(f"load average now {load()}")
 
 

@@ -23,8 +23,9 @@ import math
 
 import numpy as np
 
+from . import precomputed
 from .params import check_finite
-from .simulation import simulate_many
+from .simulation import default_backend, simulate_many
 from .spectral import peaks
 
 __all__ = [
@@ -158,11 +159,21 @@ def precession_rates(a, b, model: str = "reduced", *, t_max: float | None = None
         t_max = float(math.ceil(min(max(8 * 2 * math.pi / ab, 2000.0), 5e4)))
     t_max = check_finite("t_max", t_max)
     kwargs.setdefault("n", int(2 * t_max) + 1)
-    trajs = simulate_many(0.0, a[swing], 0.0, t_max=t_max, vy0=b[swing], model=model, **kwargs)
-    rates = []
-    for tr in trajs:
-        stride = max(1, int(round(1.0 / tr.dt)))
-        p = peaks(tr.x[::stride], tr.dt * stride, n=2)
-        rates.append(0.5 * abs(p.frequency[0] - p.frequency[1]))
+    # a result computed once and shipped (pendulum.precomputed), keyed on every argument
+    backend = kwargs.get("backend", "auto")
+    k = precomputed.key(
+        a=a[swing], b=b[swing], model=model, t_max=t_max,
+        backend=default_backend() if backend == "auto" else backend,
+        **{n: v for n, v in kwargs.items() if n != "backend"},
+    )  # fmt: skip
+    rates = precomputed.lookup("precession_rates", k)
+    if rates is None:
+        trajs = simulate_many(0.0, a[swing], 0.0, t_max=t_max, vy0=b[swing], model=model, **kwargs)
+        rates = []
+        for tr in trajs:
+            stride = max(1, int(round(1.0 / tr.dt)))
+            p = peaks(tr.x[::stride], tr.dt * stride, n=2)
+            rates.append(0.5 * abs(p.frequency[0] - p.frequency[1]))
+        precomputed.store("precession_rates", k, [float(r) for r in rates])
     out[swing] = rates
     return out

@@ -14,7 +14,7 @@ PKG = Path(__file__).resolve().parents[1] / "pendulum"
 #: Layer of each top-level module or subpackage (see CONTRIBUTING.md).
 LAYERS = {
     **dict.fromkeys(("records", "params", "models", "lagrangian", "labels", "paper"), 0),
-    **dict.fromkeys(("progress", "errata", "tracker", "naff"), 0),
+    **dict.fromkeys(("progress", "errata", "tracker", "naff", "precomputed", "data"), 0),
     **dict.fromkeys(("simulation", "spectral"), 1),
     **dict.fromkeys(("theory", "multiscale", "slowflow", "surfaces"), 2),
     **dict.fromkeys(("studies", "experiment", "explorer", "exercises", "lab", "static_frames"), 3),

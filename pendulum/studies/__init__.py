@@ -33,12 +33,21 @@ from .comparisons import (
 )
 from .geometry import PLANAR, Snapshot, axis_orientation, envelope, evolution_snapshots
 from .policy import T_CAP, T_MIN, record_length, reference_period
-from .sweeps import MAX_PASSES, SWEEP_DT, SweepTable, sweep, sweep_alpha, sweep_kappa
+from .sweeps import (
+    MAX_PASSES,
+    SWEEP_DT,
+    SweepTable,
+    measured_period,
+    sweep,
+    sweep_alpha,
+    sweep_kappa,
+)
 
 __all__ = [
     "SweepTable",
     "sweep",
     "sweep_kappa",
+    "measured_period",
     "sweep_alpha",
     "record_length",
     "reference_period",

@@ -27,9 +27,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .. import precomputed
 from ..params import check_finite
 from ..records import MODULATION_FIELDS, Modulation, Trajectory
-from ..simulation import simulate, simulate_many
+from ..simulation import default_backend, simulate, simulate_many
 from ..spectral import ModulationWarning, modulation
 from ..theory import get as get_theory
 from ..theory import names as theory_names
@@ -246,6 +247,63 @@ def _show_progress(progress: bool | None, n_points: int) -> bool:
     return n_points >= LONG_SWEEP and bool(getattr(sys.stderr, "isatty", lambda: False)())
 
 
+def _numerics(kap, a, b, t_need, n_periods, model, backend, workers, progress, t_min, t_cap):
+    """Simulate and measure every point; re-run those whose records are short."""
+    t_need = np.array(t_need, dtype=float)
+    num = _simulate_and_measure(kap, a, b, t_need, model, backend, workers, progress)
+    # further passes: records that hold fewer than n_periods *measured* periods
+    for _ in range(MAX_PASSES - 1):
+        short = [
+            i
+            for i, m in enumerate(num)
+            if m.period is not None
+            and n_periods * m.period > 1.02 * t_need[i]
+            and t_need[i] < t_cap
+        ]
+        if not short:
+            break
+        idx = np.array(short)
+        t_new = np.array(
+            [record_length(num[i].period, kap[i], n_periods, t_min, t_cap) for i in idx]
+        )
+        redo = _simulate_and_measure(
+            kap[idx], a[idx], b[idx], t_new, model, backend, workers, progress
+        )
+        for i, t, m in zip(idx, t_new, redo, strict=True):
+            num[i], t_need[i] = m, t
+    return num, t_need
+
+
+#: The fields of a numerical Modulation that a shipped sweep keeps (its line tables are
+#: not shipped: meta holds the record's t_max and a "precomputed" flag only).
+_SHIPPED = ("sigma_x", "sigma_x_side", "sigma_y", "sigma_y_side", "delta_sigma", "zeta_x",
+            "zeta_y", "period")  # fmt: skip
+
+
+def _encode_numerics(num, t_need):
+    from ..precomputed import encode_float
+
+    return {
+        "t_need": [float(t) for t in t_need],
+        "records": [{f: encode_float(getattr(m, f)) for f in _SHIPPED} for m in num],
+    }
+
+
+def _decode_numerics(hit):
+    from ..precomputed import decode_float
+
+    t_need = np.array(hit["t_need"], dtype=float)
+    num = [
+        Modulation(
+            **{f: decode_float(r[f]) for f in _SHIPPED},
+            source="numerics",
+            meta={"t_max": float(t), "precomputed": True},
+        )
+        for r, t in zip(hit["records"], t_need, strict=True)
+    ]
+    return num, t_need
+
+
 def sweep(
     kappa,
     x0,
@@ -349,27 +407,18 @@ def sweep(
             for i in range(len(kap))
         ]
     )
-    num = _simulate_and_measure(kap, a, b, t_need, model, backend, workers, progress)
-    # further passes: records that hold fewer than n_periods *measured* periods
-    for _ in range(MAX_PASSES - 1):
-        short = [
-            i
-            for i, m in enumerate(num)
-            if m.period is not None
-            and n_periods * m.period > 1.02 * t_need[i]
-            and t_need[i] < t_cap
-        ]
-        if not short:
-            break
-        idx = np.array(short)
-        t_new = np.array(
-            [record_length(num[i].period, kap[i], n_periods, t_min, t_cap) for i in idx]
-        )
-        redo = _simulate_and_measure(
-            kap[idx], a[idx], b[idx], t_new, model, backend, workers, progress
-        )
-        for i, t, m in zip(idx, t_new, redo, strict=True):
-            num[i], t_need[i] = m, t
+    # the numerics of a sweep computed once and shipped (pendulum.precomputed)
+    k = precomputed.key(
+        kappa=kap, x0=a, y0=b, t_need=t_need, n_periods=n_periods, model=model, t_min=t_min,
+        t_cap=t_cap, backend=default_backend() if backend == "auto" else backend,
+    )  # fmt: skip
+    hit = precomputed.lookup("sweep", k)
+    if hit is not None:
+        num, t_need = _decode_numerics(hit)
+    else:
+        num, t_need = _numerics(kap, a, b, t_need, n_periods, model, backend, workers, progress,
+                                t_min, t_cap)  # fmt: skip
+        precomputed.store("sweep", k, _encode_numerics(num, t_need))
     all_records = {"numerics": tuple(num), **records}
     all_notes = {
         "numerics": tuple(
@@ -420,3 +469,36 @@ def sweep_alpha(alpha_values, kappa: float, ratio: float = 2.0, **kwargs) -> Swe
     al = np.asarray(alpha_values, dtype=float).ravel()
     ratio = check_finite("ratio", ratio)
     return sweep(kappa, al, ratio * al, parameter="alpha", values=al, **kwargs)
+
+
+def measured_period(
+    kappa: float, x0: float, y0: float, t_max: float, *, tol: float | None = None
+) -> float | None:
+    """The modulation period measured (by NAFF) on one release from rest of the reduced model.
+
+    ``pendulum.modulation(pendulum.simulate(kappa, x0, y0, t_max, tol=tol)).period``,
+    served from :mod:`pendulum.precomputed` when this exact run was computed before
+    (section 7.1 measures dozens at tolerance 1e-15).
+
+    Parameters
+    ----------
+    kappa, x0, y0, t_max : float
+        As in :func:`pendulum.simulate`.
+    tol : float, optional
+        Integrator tolerance (default: the backend's).
+
+    Returns
+    -------
+    float or None
+        ``T = π/|Δσ|`` (Eq. (40), ``eq:T``), ``None`` when there is no modulation.
+    """
+    k = precomputed.key(
+        kappa=float(kappa), x0=float(x0), y0=float(y0), t_max=float(t_max), tol=tol,
+        backend=default_backend(),
+    )  # fmt: skip
+    hit = precomputed.lookup("measured_period", k)
+    if hit is not None:
+        return precomputed.decode_float(hit["period"])
+    T = modulation(simulate(kappa, x0, y0, t_max, tol=tol)).period
+    precomputed.store("measured_period", k, {"period": precomputed.encode_float(T)})
+    return T
