@@ -88,6 +88,8 @@ PACKAGE_HASH = $(shell { find pendulum -type f ! -path '*/__pycache__/*' ! -name
 	| LC_ALL=C sort -z | xargs -0 sha256sum; sha256sum pyproject.toml; } | sha256sum | cut -d' ' -f1)
 BOOK_FORCE ?= $(if $(CI),1,)
 
+# The pages that need executing run first on every core (scripts/execute_book.py, into
+# the same cache; BOOK_JOBS=1 runs them one at a time), then jupyter-book renders.
 # A build that executed every page records its seconds in _build/book-seconds-full
 # (benchmarks/bench_startup.py compares a cached rebuild with it).
 book: $(STAMP)
@@ -101,6 +103,7 @@ book: $(STAMP)
 	full=; [ -d $(BOOK_CACHE) ] || full=1; \
 	mkdir -p $(BOOK_CACHE) && echo "$$hash" > $$stamp; \
 	start=$$(date +%s); \
+	$(PY) scripts/execute_book.py && \
 	$(BIN)/jupyter-book build . --all $(JB_FLAGS) || exit $$?; \
 	secs=$$(( $$(date +%s) - start )); \
 	if [ -n "$$full" ]; then echo "$$secs full" > _build/book-seconds-full; fi; \
