@@ -88,6 +88,8 @@ PACKAGE_HASH = $(shell { find pendulum -type f ! -path '*/__pycache__/*' ! -name
 	| LC_ALL=C sort -z | xargs -0 sha256sum; sha256sum pyproject.toml; } | sha256sum | cut -d' ' -f1)
 BOOK_FORCE ?= $(if $(CI),1,)
 
+# Sphinx itself re-reads only the pages that changed since the last build (incremental);
+# with BOOK_FORCE (book-force, CI) it rebuilds every page from scratch (--all).
 # The pages that need executing run first on every core (scripts/execute_book.py, into
 # the same cache; BOOK_JOBS=1 runs them one at a time), then jupyter-book renders.
 # A build that executed every page records its seconds in _build/book-seconds-full
@@ -104,7 +106,7 @@ book: $(STAMP)
 	mkdir -p $(BOOK_CACHE) && echo "$$hash" > $$stamp; \
 	start=$$(date +%s); \
 	$(PY) scripts/execute_book.py && \
-	$(BIN)/jupyter-book build . --all $(JB_FLAGS) || exit $$?; \
+	$(BIN)/jupyter-book build . $(if $(BOOK_FORCE),--all,) $(JB_FLAGS) || exit $$?; \
 	secs=$$(( $$(date +%s) - start )); \
 	if [ -n "$$full" ]; then echo "$$secs full" > _build/book-seconds-full; fi; \
 	echo "make book: built in $$secs s ($${full:+every page executed}$${full:-cached execution})"

@@ -24,6 +24,7 @@ Run: python benchmarks/bench_startup.py [--repeat N] [--no-book]
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import statistics
 import subprocess
@@ -122,6 +123,12 @@ def bench_book() -> None:
     for rec in jc.list_cache_records():
         if Path(rec.uri).resolve() == page.resolve():
             jc.remove_cache_record(rec.pk)
+    manifest = cache / "execute_book.json"  # scripts/execute_book.py: pages known cached
+    if manifest.exists():
+        known = json.loads(manifest.read_text())
+        known.pop(str(page), None)
+        manifest.write_text(json.dumps(known))
+    os.utime(page)  # Sphinx reads the page again, as after an edit
     t0 = time.perf_counter()
     subprocess.run(["make", "book"], check=True, stdout=subprocess.DEVNULL, cwd=ROOT,
                    env={**os.environ, "BOOK_FORCE": ""})  # fmt: skip

@@ -19,6 +19,7 @@ Run: python scripts/execute_book.py   (from the repository root)
 
 from __future__ import annotations
 
+import json
 import multiprocessing
 import os
 import sys
@@ -72,7 +73,31 @@ def _weight(p: Path) -> int:
     return text.count("{code-cell}") * 20 + len(text) // 1000 + (1000 if p.suffix == ".md" else 0)
 
 
+#: Pages found cached by the last run, with their size and mtime: unchanged ones are
+#: not read again (reading them and importing jupyter-cache costs seconds).
+MANIFEST = CACHE / "execute_book.json"
+
+
+def _stat(p: Path) -> list[int]:
+    st = p.stat()
+    return [st.st_size, st.st_mtime_ns]
+
+
+def _manifest() -> dict:
+    try:
+        return json.loads(MANIFEST.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+
+
 def main() -> int:
+    pages = notebook_pages()
+    known = _manifest()
+    todo = [p for p in pages if known.get(str(p)) != _stat(p)]
+    if not todo:
+        print("execute_book: every page is cached (none changed since the last build)")
+        return 0
+
     from jupyter_cache import get_cache
     from jupyter_cache.executors.basic import ExecutionWorkerLocalMProc, ProcessData
 
@@ -84,12 +109,13 @@ def main() -> int:
     jobs = int(os.environ.get("BOOK_JOBS") or os.cpu_count() or 1)
     cache = get_cache(str(CACHE))
     stale = []
-    for page in notebook_pages():
+    for page in todo:
         rec = cache.add_nb_to_project(str(page), read_data=MD_READER if page.suffix == ".md"
                                       else NB_READER)  # fmt: skip
         if cache.get_cached_project_nb(rec.pk) is None:
             stale.append((page, rec))
     if not stale:
+        _write_manifest(pages, [])
         print("execute_book: every page is cached")
         return 0
     stale.sort(key=lambda pr: -_weight(pr[0]))
@@ -104,10 +130,17 @@ def main() -> int:
                   f"{'done' if code == 0 else 'FAILED (the build will run it again)'}",
                   flush=True)  # fmt: skip
             if code:
-                failed.append(name)
+                failed.append(Path(uri))
     print(f"execute_book: {len(stale) - len(failed)} of {len(stale)} page(s) in "
           f"{time.perf_counter() - t0:.0f} s", flush=True)  # fmt: skip
+    _write_manifest(pages, failed)
     return 0
+
+
+def _write_manifest(pages, failed) -> None:
+    bad = {Path(f).resolve() for f in failed}
+    entries = {str(p): _stat(p) for p in pages if p.resolve() not in bad}
+    MANIFEST.write_text(json.dumps(entries, indent=0), encoding="utf-8")
 
 
 if __name__ == "__main__":
