@@ -45,6 +45,8 @@ t0 = time.perf_counter(); pendulum.modulation(traj); t1 = time.perf_counter()
 pendulum.modulation(traj); t2 = time.perf_counter()
 print(t1 - t0, t2 - t1)
 """
+#: The page whose edit the book rebuild imitates (a chapter of middling cost).
+BOOK_PAGE = "book/02_lagrangian.md"
 IMPORT = "import time; t = time.perf_counter(); import pendulum; print(time.perf_counter() - t)"
 
 
@@ -118,11 +120,11 @@ def bench_book() -> None:
     full = float(stamp.read_text().split()[0])
     from jupyter_cache import get_cache
 
-    page = ROOT / "book" / "01_phenomenon.md"
+    page = ROOT / BOOK_PAGE
     jc = get_cache(str(cache))
     for rec in jc.list_cache_records():
         if Path(rec.uri).resolve() == page.resolve():
-            jc.remove_cache_record(rec.pk)
+            jc.remove_cache(rec.pk)
     manifest = cache / "execute_book.json"  # scripts/execute_book.py: pages known cached
     if manifest.exists():
         known = json.loads(manifest.read_text())

@@ -84,6 +84,7 @@ def test_two_tone_lines_agree_with_nafflib(monkeypatch, zeta):
 
 
 @pytest.mark.simulates
+@pytest.mark.scipy_slow  # the engine does not depend on the backend: heyoka's records suffice
 @pytest.mark.parametrize(
     "kappa, x0, y0, t_max", [(0.01, 0.04, 0.08, 8000.0), (0.02, 0.1, 0.05, 4000.0)]
 )
