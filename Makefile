@@ -89,7 +89,8 @@ PACKAGE_HASH = $(shell { find pendulum -type f ! -path '*/__pycache__/*' ! -name
 BOOK_FORCE ?= $(if $(CI),1,)
 
 # Sphinx itself re-reads only the pages that changed since the last build (incremental);
-# with BOOK_FORCE (book-force, CI) it rebuilds every page from scratch (--all).
+# whenever every page is executed (first build, pendulum/ changed, BOOK_FORCE) it
+# rebuilds every page from scratch (--all), so every page shows the new outputs.
 # The pages that need executing run first on every core (scripts/execute_book.py, into
 # the same cache; BOOK_JOBS=1 runs them one at a time), then jupyter-book renders.
 # A build that executed every page records its seconds in _build/book-seconds-full
@@ -106,10 +107,11 @@ book: $(STAMP)
 	mkdir -p $(BOOK_CACHE) && echo "$$hash" > $$stamp; \
 	start=$$(date +%s); \
 	$(PY) scripts/execute_book.py && \
-	$(BIN)/jupyter-book build . $(if $(BOOK_FORCE),--all,) $(JB_FLAGS) || exit $$?; \
+	$(BIN)/jupyter-book build . $${full:+--all} $(JB_FLAGS) || exit $$?; \
 	secs=$$(( $$(date +%s) - start )); \
-	if [ -n "$$full" ]; then echo "$$secs full" > _build/book-seconds-full; fi; \
-	echo "make book: built in $$secs s ($${full:+every page executed}$${full:-cached execution})"
+	if [ -n "$$full" ]; then how="every page executed"; echo "$$secs full" > _build/book-seconds-full; \
+	else how="cached execution"; fi; \
+	echo "make book: built in $$secs s ($$how)"
 	@echo
 	@echo "The book is in _build/html/: open _build/html/index.html in a browser,"
 	@echo "or serve it with: $(PY) -m http.server -d _build/html 8000"
