@@ -23,8 +23,9 @@ import math
 
 import numpy as np
 
+from . import precomputed
 from .params import check_finite
-from .simulation import simulate_many
+from .simulation import default_backend, simulate_many
 from .spectral import peaks
 
 __all__ = [
@@ -166,24 +167,35 @@ def precession_rates(a, b, model: str = "reduced", *, t_max: float | None = None
         t_max = float(math.ceil(min(max(8 * 2 * math.pi / ab, 2000.0), 5e4)))
     t_max = check_finite("t_max", t_max)
     kwargs.setdefault("n", int(2 * t_max) + 1)
-    trajs = simulate_many(0.0, a[swing], 0.0, t_max=t_max, vy0=b[swing], model=model, **kwargs)
-    rates = []
-    for i, tr in zip(np.flatnonzero(swing), trajs, strict=True):
-        stride = max(1, int(round(1.0 / tr.dt)))
-        p = peaks(tr.x[::stride], tr.dt * stride, n=4)
-        # The counter-rotating circle: the strongest other line near the carrier
-        # (never a harmonic near 3, nor NAFF's round-off beside the main line).
-        near = [k for k in range(1, len(p)) if abs(p.frequency[k] - p.frequency[0]) < 0.5]
-        k = max(near, key=lambda j: p.amplitude[j], default=None)
-        depth = 0.0 if k is None else float(p.amplitude[k] / p.amplitude[0])
-        if depth < CIRCLE_DEPTH:
-            raise ValueError(
-                f"(a[{i}], b[{i}]) = ({a[i]:g}, {b[i]:g}) swings on a circle: x(t) has no second "
-                f"line to measure a precession by (its relative amplitude is {depth:.2g}, below "
-                f"CIRCLE_DEPTH = {CIRCLE_DEPTH:g}), and a circle has no axes that could turn. "
-                "A nearly circular ellipse precesses at about p a b (precession_rate); give "
-                "b != a"
-            )
-        rates.append(0.5 * abs(p.frequency[0] - p.frequency[k]))
+    # a result computed once and shipped (pendulum.precomputed), keyed on every argument
+    backend = kwargs.get("backend", "auto")
+    key = precomputed.key(
+        a=a[swing], b=b[swing], model=model, t_max=t_max,
+        backend=default_backend() if backend == "auto" else backend,
+        **{n: v for n, v in kwargs.items() if n != "backend"},
+    )  # fmt: skip
+    rates = precomputed.lookup("precession_rates", key)
+    if rates is None:
+        trajs = simulate_many(0.0, a[swing], 0.0, t_max=t_max, vy0=b[swing], model=model, **kwargs)
+        rates = []
+        for i, tr in zip(np.flatnonzero(swing), trajs, strict=True):
+            stride = max(1, int(round(1.0 / tr.dt)))
+            p = peaks(tr.x[::stride], tr.dt * stride, n=4)
+            # The counter-rotating circle: the strongest other line near the carrier
+            # (never a harmonic near 3, nor NAFF's round-off beside the main line).
+            near = [k for k in range(1, len(p)) if abs(p.frequency[k] - p.frequency[0]) < 0.5]
+            k = max(near, key=lambda j: p.amplitude[j], default=None)
+            depth = 0.0 if k is None else float(p.amplitude[k] / p.amplitude[0])
+            if depth < CIRCLE_DEPTH:
+                raise ValueError(
+                    f"(a[{i}], b[{i}]) = ({a[i]:g}, {b[i]:g}) swings on a circle: x(t) has no "
+                    "second line to measure a precession by (its relative amplitude is "
+                    f"{depth:.2g}, below CIRCLE_DEPTH = {CIRCLE_DEPTH:g}), and a circle has no "
+                    "axes that could turn. "
+                    "A nearly circular ellipse precesses at about p a b (precession_rate); give "
+                    "b != a"
+                )
+            rates.append(0.5 * abs(p.frequency[0] - p.frequency[k]))
+        precomputed.store("precession_rates", key, [float(r) for r in rates])
     out[swing] = rates
     return out
