@@ -49,8 +49,9 @@ $(PY):
 	  || { echo "Python 3.11 or newer is needed (PYTHON=$(PYTHON) is $$($(PYTHON) --version 2>&1))"; exit 1; }
 	$(PYTHON) -m venv $(VENV)
 
-# Binary wheels only, from the lock. The one exception is nafflib, which PyPI has
-# as a source archive only (pure Python; it builds in seconds with setuptools).
+# Binary wheels only, from the lock. The one exception is nafflib (dev lock only: the
+# test oracle of pendulum/naff.py), which PyPI has as a source archive only (pure
+# Python; it builds in seconds with setuptools).
 PIP_LOCKED := --only-binary=:all: --no-binary=nafflib
 $(STAMP): requirements.txt requirements-dev.txt pyproject.toml | $(PY)
 	$(PY) -m pip install $(PIP_LOCKED) -r requirements-dev.txt

@@ -77,6 +77,9 @@ def test_every_range_is_pinned_and_every_pin_satisfies_its_range(lock, extras):
 def test_the_locks_agree_and_the_reader_lock_has_no_test_tools():
     reader, dev = _pins(READER), _pins(DEV)
     assert {n: v for n, v in dev.items() if n in reader} == reader
+    # nafflib, published as source only, is the dev-only oracle of pendulum/naff.py:
+    # the reader lock (Binder, the notebooks' install cell) is wheels only, no exception
+    assert "nafflib" not in reader and "nafflib" in dev
     for tool in ("pytest", "hypothesis", "playwright", "ruff"):
         assert tool not in reader, f"{tool} is a dev tool: students should not pay for it"
         assert tool in dev
