@@ -27,7 +27,7 @@ IDS = [row["id"] for row in CATALOG]
 
 
 def _solution(ex):
-    sol = ex.solution
+    sol = ex._solution
     if callable(sol) and getattr(sol, "__name__", "") == "<lambda>":
         return sol()
     return sol
@@ -154,7 +154,7 @@ def custom_answers():
 # ------------------------------------------------------------- wrong answers
 def _expected_strings(ex) -> list[str]:
     """How the expected value could show up in a message."""
-    chk = ex.checker
+    chk = ex._checker
     out = []
     if isinstance(chk, kinds.Numeric):
         for v in np.ravel(chk.value):
@@ -193,12 +193,12 @@ def test_none_nan_and_wrong_types_are_rejected(exercise_id):
     if ex.kind == "multiple choice":
         assert "one letter" in _rejected(ex, "Z")
         assert "one letter" in _rejected(ex, 1)
-    if isinstance(ex.checker, kinds.Numeric):
-        shape = ex.checker.shape
+    if isinstance(ex._checker, kinds.Numeric):
+        shape = ex._checker.shape
         msg = _rejected(ex, np.zeros(shape + (2,)))
         assert "shape" in msg
         assert "NaN" in _rejected(ex, np.full(shape, np.inf))
-    if isinstance(ex.checker, kinds.Function):
+    if isinstance(ex._checker, kinds.Function):
         assert "function" in _rejected(ex, 1.0)
         nan_fn = _rejected(ex, lambda *a, **k: float("nan"))
         assert "NaN" in nan_fn or "wrong result" in nan_fn or "shape" in nan_fn
@@ -212,8 +212,8 @@ def test_none_nan_and_wrong_types_are_rejected(exercise_id):
 @pytest.mark.parametrize("exercise_id", IDS)
 def test_likely_mistakes_are_named(exercise_id):
     ex = exercises.get(exercise_id)
-    assert ex.mistakes, f"{exercise_id}: no likely mistake to test"
-    for answer, words in ex.mistakes:
+    assert ex._mistakes, f"{exercise_id}: no likely mistake to test"
+    for answer, words in ex._mistakes:
         msg = _rejected(ex, _answer(answer))
         assert words in msg, f"{exercise_id}: expected the note {words!r} in {msg!r}"
 
@@ -326,9 +326,9 @@ def test_stored_tilt_is_the_synthetic_records_truth():
 def test_closed_form_references():
     """A few reference values against their textbook form, computed another way."""
     e = {ex.id: ex for ex in map(exercises.get, IDS)}
-    assert math.isclose(float(e["1.1"].checker.value), 200 * math.pi, rel_tol=1e-9)
+    assert math.isclose(float(e["1.1"]._checker.value), 200 * math.pi, rel_tol=1e-9)
     w = np.sort(np.sqrt(-np.roots([0.1, 1 / 0.01 + 1 + 0.1, 1 / 0.01])))
-    assert np.allclose(e["3.2"].checker.value, w, rtol=1e-10)
+    assert np.allclose(e["3.2"]._checker.value, w, rtol=1e-10)
     # RK4 on x'' = -x: the drift from a direct RK4 loop
     s, h = np.array([1.0, 0.0]), 0.1
     for _ in range(1000):
@@ -337,18 +337,18 @@ def test_closed_form_references():
         k3 = np.array([s[1] + h / 2 * k2[1], -(s[0] + h / 2 * k2[0])])
         k4 = np.array([s[1] + h * k3[1], -(s[0] + h * k3[0])])
         s = s + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    assert math.isclose(s @ s - 1, float(e["4.5"].checker.value), rel_tol=1e-6)
+    assert math.isclose(s @ s - 1, float(e["4.5"]._checker.value), rel_tol=1e-6)
     from scipy.optimize import brentq
 
     k5 = brentq(lambda k: (1 - k / 2 - math.sqrt(1 - k)) / (k / 2) - 0.05, 0.01, 0.9)
-    assert math.isclose(k5, float(e["6.5"].checker.value), rel_tol=1e-9)
-    assert math.isclose(float(e["2.4"].checker.value), 0.25 * 9.81 / 240, rel_tol=1e-12)
+    assert math.isclose(k5, float(e["6.5"]._checker.value), rel_tol=1e-9)
+    assert math.isclose(float(e["2.4"]._checker.value), 0.25 * 9.81 / 240, rel_tol=1e-12)
 
 
 def test_energy_references_are_conserved_by_the_models():
     """The closed-form energies of 1.5 and 2.7 stay constant along the package's own runs."""
     for eid, model in (("1.5", "reduced"), ("2.7", "sphere")):
-        ref = exercises.get(eid).checker.reference
+        ref = exercises.get(eid)._checker.reference
         run = pendulum.simulate(0.02, 0.1, 0.2, t_max=500, model=model)
         E = ref(run.x, run.y, run.vx, run.vy, 0.02)
         assert np.max(np.abs(E - E[0])) / E[0] < 1e-9, eid
@@ -356,7 +356,7 @@ def test_energy_references_are_conserved_by_the_models():
 
 def test_departure_reference_on_a_real_run():
     """1.6's synthetic cases aside, its definition matches the notebook's reading."""
-    ref = exercises.get("1.6").checker.reference
+    ref = exercises.get("1.6")._checker.reference
     run = SimpleNamespace(
         t=np.linspace(0, 100, 1001), kappa=0.05, x0=0.05, y0=0.1, rate=2e-3, dt=0.1
     )
@@ -374,7 +374,7 @@ def test_derivation_exercise_references_match_the_package_steps():
     from pendulum.theory import slowflow_derivation as sfd
 
     def ref(eid):
-        chk = exercises.get(eid).checker
+        chk = exercises.get(eid)._checker
         return chk._sym(chk.reference), chk
 
     # 3.4: the first-order slow root, and the naive mistake is the package's naive step
@@ -396,7 +396,7 @@ def test_derivation_exercise_references_match_the_package_steps():
     a_, b_, k_ = sp.symbols("a b kappa")
     f = sp.lambdify(a_, r59.subs({b_: 2 * a_, k_: 0.01}))
     a_root = brentq(f, 0.01, 0.5)
-    value = float(exercises.get("5.5").checker.value)
+    value = float(exercises.get("5.5")._checker.value)
     assert math.isclose(a_root, value, rel_tol=1e-9)
     assert math.isclose(float(msd.depth_pole(2).subs(msd.kappa, 0.01)), value, rel_tol=1e-12)
     # 7.4: (dp/dt)^2 on the release level, the package's cubic with its roots p1, p2

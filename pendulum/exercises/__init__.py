@@ -9,10 +9,17 @@ here under its number ("4.2": chapter 4, exercise 2).
 >>> exercises.check("1.1", 314.2)          # doctest: +SKIP
 AssertionError: Exercise 1.1, not yet: this is the time from a silence to the loudest ...
 
-A wrong answer raises ``AssertionError``. Its message says what kind of answer was expected
-(a number and its units, a shape, a choice, a function), names the likely mistake when it
-recognises it and says which section to reread. It never contains the expected value.
-``None``, NaN, a wrong type or a wrong shape are rejected the same way.
+A wrong answer raises ``AssertionError`` (:class:`NotYet`). Its message says what kind of
+answer was expected (a number and its units, a shape, a choice, a function), names the likely
+mistake when it recognises it and says which section to reread. It never contains the
+expected value. ``None``, NaN, a wrong type or a wrong shape are rejected the same way. In
+Jupyter the error shows as its message alone, without the frames of this package. A function
+of the student's is stopped after :data:`~pendulum.exercises.kinds.TIME_LIMIT` seconds per
+test case.
+
+Nothing public hands out a reference value: an :class:`Exercise` shows its number, title,
+level, kind and page, and keeps its check and solution private (``_checker``,
+``_solution``, for the tests and the instructors).
 
 Reference values come from an independent route: a closed form written here, or a stored
 number that ``tests/test_exercises.py`` recomputes by a second method (a simulation, a
@@ -21,7 +28,6 @@ root search). They are never taken from the package function an exercise asks fo
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import Any
 
 from .kinds import Wrong
@@ -29,10 +35,30 @@ from .kinds import Wrong
 LEVELS = ("high school", "first-year", "advanced undergraduate")
 KINDS = ("numeric", "symbolic", "multiple choice", "code")
 
-__all__ = ["check", "catalog", "get", "options", "Exercise", "LEVELS", "KINDS"]
+__all__ = ["check", "catalog", "get", "options", "Exercise", "NotYet", "LEVELS", "KINDS"]
 
 
-@dataclass(frozen=True)
+class _Short:
+    """An error that Jupyter shows as its message alone (IPython's ``_render_traceback_``):
+    a student sees what is wrong, not the frames of this package."""
+
+    def _render_traceback_(self) -> list[str]:
+        base = next(c for c in type(self).__mro__ if c.__module__ == "builtins")
+        return [f"\x1b[0;31m{base.__name__}\x1b[0m: {self}"]
+
+
+class NotYet(_Short, AssertionError):
+    """A wrong answer (an ``AssertionError``): the message says what looks wrong."""
+
+
+class NotAnswered(_Short, NotImplementedError):
+    """An answer cell still holding its placeholder ``...``."""
+
+
+class UnknownExercise(_Short, ValueError):
+    """An exercise id that is not a string or not a number of the course."""
+
+
 class Exercise:
     """One exercise: what it is, where it lives, how it is checked.
 
@@ -48,8 +74,6 @@ class Exercise:
     title : str
     reread : str
         The section a student should reread after a wrong answer.
-    checker : callable
-        ``checker(answer)`` returns None or raises :class:`~pendulum.exercises.kinds.Wrong`.
     where : str
         The page that holds it: a chapter (``book/04_numerics``) or a notebook.
     label : str or None
@@ -58,34 +82,51 @@ class Exercise:
         Time a student typically needs.
     catches : str
         What the check catches (for the instructors' page).
-    solution : object
-        A right answer (for the tests); a callable ``solution()`` is called first.
-    mistakes : tuple
-        Likely wrong answers, each ``(answer, words the message must contain)`` (for tests).
+
+    The check (``checker``: ``checker(answer)`` returns None or raises
+    :class:`~pendulum.exercises.kinds.Wrong`), a right answer (``solution``; a callable
+    ``solution()`` is called first) and the likely wrong answers (``mistakes``, each
+    ``(answer, words the message must contain)``) are constructor arguments kept private as
+    ``_checker``, ``_solution`` and ``_mistakes``: the tests and the instructors read them,
+    the repr does not show them.
     """
 
-    id: str
-    chapter: int
-    level: str
-    kind: str
-    title: str
-    reread: str
-    checker: Any
-    where: str
-    label: str | None = None
-    minutes: int = 10
-    catches: str = ""
-    solution: Any = None
-    mistakes: tuple = field(default=(), repr=False)
+    __slots__ = ("id", "chapter", "level", "kind", "title", "reread", "where", "label",
+                 "minutes", "catches", "_checker", "_solution", "_mistakes")  # fmt: skip
 
-    def __post_init__(self):
-        assert self.level in LEVELS, self.level
-        assert self.kind in KINDS, self.kind
-        assert self.id.split(".")[0] == str(self.chapter), self.id
+    def __init__(
+        self,
+        id: str,
+        chapter: int,
+        level: str,
+        kind: str,
+        title: str,
+        reread: str,
+        checker: Any,
+        where: str,
+        label: str | None = None,
+        minutes: int = 10,
+        catches: str = "",
+        solution: Any = None,
+        mistakes: tuple = (),
+    ):
+        assert level in LEVELS, level
+        assert kind in KINDS, kind
+        assert id.split(".")[0] == str(chapter), id
+        self.id, self.chapter, self.level, self.kind, self.title = id, chapter, level, kind, title
+        self.reread, self.where, self.label = reread, where, label
+        self.minutes, self.catches = minutes, catches
+        self._checker, self._solution, self._mistakes = checker, solution, tuple(mistakes)
 
     @property
     def number(self) -> int:
         return int(self.id.split(".")[1])
+
+    def __repr__(self) -> str:
+        return (
+            f"<Exercise {self.id}: {self.title} ({self.kind}, {self.level}; "
+            f"{self.where.rsplit('/', 1)[-1]})>"
+        )
 
 
 def _registry() -> dict[str, Exercise]:
@@ -104,11 +145,26 @@ def _all() -> dict[str, Exercise]:
 
 
 def get(exercise_id) -> Exercise:
-    """The :class:`Exercise` with this id; ``ValueError`` naming the valid ids otherwise."""
-    key = str(exercise_id).strip()
+    """The :class:`Exercise` with this id (a string, ``"5.10"``).
+
+    Raises ``ValueError`` (:class:`UnknownExercise`) for an id that is not a string (the
+    number ``5.10`` is ``5.1``) or not a number of the course, naming the valid ids.
+    """
+    __tracebackhide__ = True
     table = _all()
+    if not isinstance(exercise_id, str):
+        hint = ""
+        if isinstance(exercise_id, float):
+            hint = (
+                f"; as a number {exercise_id!r} could mean more than one exercise "
+                f"({exercise_id!r} and {exercise_id!r}0 are the same float)"
+            )
+        raise UnknownExercise(
+            f'exercise_id must be a string such as "4.2", in quotes, got {exercise_id!r}{hint}'
+        )
+    key = exercise_id.strip()
     if key not in table:
-        raise ValueError(
+        raise UnknownExercise(
             f"exercise_id must be one of the course's exercises ({', '.join(table)}), "
             f"got {exercise_id!r}"
         )
@@ -132,18 +188,19 @@ def check(exercise_id, answer) -> None:
         For a wrong answer (including None, NaN, a wrong type or shape), with a message that
         says what was expected and where to reread, without the expected value.
     ValueError
-        For an unknown ``exercise_id``.
+        For an unknown ``exercise_id``, or one that is not a string.
     NotImplementedError
         For the placeholder ``...`` of an answer cell not yet filled in, or a function of
         yours that still raises it (the stub of a student copy).
     """
+    __tracebackhide__ = True  # pytest and IPython: the frames of this package are not shown
     ex = get(exercise_id)
     if answer is Ellipsis:
-        raise NotImplementedError(f"Exercise {ex.id}: replace ... by your answer")
+        raise NotAnswered(f"Exercise {ex.id}: replace ... by your answer")
     try:
-        ex.checker(answer)
+        ex._checker(answer)
     except Wrong as wrong:
-        raise AssertionError(f"Exercise {ex.id}, not yet: {wrong} (Reread {ex.reread}.)") from None
+        raise NotYet(f"Exercise {ex.id}, not yet: {wrong} (Reread {ex.reread}.)") from None
     print(f"✓ Exercise {ex.id}: correct")
 
 
@@ -172,8 +229,8 @@ class Options:
     """The options of a multiple-choice exercise, shown as a lettered list."""
 
     def __init__(self, ex: Exercise):
-        self.exercise = ex
-        self.options = ex.checker.options
+        self.id = ex.id
+        self.options = dict(ex._checker.options)
 
     def __repr__(self) -> str:
         return "\n".join(f"{k}. {v}" for k, v in self.options.items())
@@ -185,13 +242,14 @@ class Options:
             f"<li><strong>{k}.</strong> {html.escape(v)}</li>" for k, v in self.options.items()
         )
         return (
-            f'<ul class="exercise-options" data-exercise="{self.exercise.id}" '
+            f'<ul class="exercise-options" data-exercise="{self.id}" '
             f'style="list-style: none">{items}</ul>'
         )
 
 
 def options(exercise_id) -> Options:
     """The options of a multiple-choice exercise (displays as a lettered list)."""
+    __tracebackhide__ = True
     ex = get(exercise_id)
     if ex.kind != "multiple choice":
         raise ValueError(

@@ -13,7 +13,7 @@ from types import SimpleNamespace
 import numpy as np
 
 from . import Exercise
-from .kinds import Choice, Custom, Function, Numeric, Property, Symbolic
+from .kinds import Choice, Custom, Function, Numeric, Property, Symbolic, describe
 
 G = 9.81
 HS, FY, AU = "high school", "first-year", "advanced undergraduate"
@@ -66,6 +66,15 @@ STORED = {
     "ds_alpha_sweep": (0.0049382, 0.0047301, 0.0044592, 0.0043149, 0.0045037, 0.0049830),
     # the camera tilt (degrees) written into pendulum/data/synthetic_tracker.txt's truth line
     "synthetic_tilt_deg": 2.0,
+    # period_table([0.01, 0.05], 0.03, 0.06) of exercise 5.8: the measured T (NAFF on six
+    # slow-flow periods), the paper's T (Eq. (40) at the root of Eq. (41)), the slow flow's T
+    "table_numerics_0.03_0.06": (704.528, 127.471),
+    "table_paper_0.03_0.06": (709.888, 129.066),
+    "table_slowflow_0.03_0.06": (703.773, 127.384),
+    # exercise 7.7: T in seconds for notebook 7's apparatus (l = 1 m, kappa = 0.05), release
+    # (0.05, 0.10): the paper's and the slow flow's
+    "T_s_paper_apparatus7": 43.1243,
+    "T_s_slowflow_apparatus7": 42.4987,
 }
 
 
@@ -282,6 +291,7 @@ def _ch1():
                 energy,
                 energy_cases,
                 "a function energy(x, y, vx, vy, kappa) returning E = T + V for arrays",
+                array=True,
                 rtol=1e-12,
                 mistakes=[
                     (
@@ -438,7 +448,7 @@ def _ch2():
                 ("m", "l", "g", "t", "theta", "theta_d1", "theta_d2"),
                 "the equation of motion as an expression equal to zero (or an sp.Eq), "
                 "in θ(t) and m, l, g",
-                proportional=True,
+                equation=True,
                 state=("t", "theta", "theta_d1", "theta_d2"),
                 mistakes=[
                     (
@@ -532,7 +542,7 @@ def _ch2():
                 "y_d2*(1 + y**2) + y*y_d1**2 + y",
                 ("t", "y", "y_d1", "y_d2"),
                 "the equation of motion as an expression equal to zero (or an sp.Eq), in y(t)",
-                proportional=True,
+                equation=True,
                 state=("t", "y", "y_d1", "y_d2"),
                 mistakes=[
                     (
@@ -601,6 +611,7 @@ def _ch2():
                 e_sphere,
                 sphere_cases,
                 "a function energy_sphere(x, y, vx, vy, kappa) returning E = T + V for arrays",
+                array=True,
                 rtol=1e-12,
                 mistakes=[
                     (
@@ -1024,6 +1035,7 @@ def _ch4():
                 step_ref,
                 step_cases,
                 "a function rk4_step(f, t, state, dt) returning the new state (an array)",
+                array=True,
                 rtol=1e-12,
                 atol=1e-14,
                 mistakes=[
@@ -1143,6 +1155,11 @@ def _ch5():
     root = STORED["root_0.01_0.04_0.08"]
     others = STORED["other_roots_0.01_0.04_0.08"]
     T_num = STORED["T_0.01_0.03_0.06"]
+    T_table = {
+        "numerics": STORED["table_numerics_0.03_0.06"],
+        "paper": STORED["table_paper_0.03_0.06"],
+        "slowflow": STORED["table_slowflow_0.03_0.06"],
+    }
 
     def secular(expr):
         import sympy as sp
@@ -1204,32 +1221,43 @@ def _ch5():
         return float(np.max(table["kappa"][bad])) if bad.any() else None
 
     def table_test(table):
+        keys = ("kappa", "numerics", "paper", "slowflow")
         if not isinstance(table, dict):
-            return (f"got a {type(table).__name__}; expected a dict with the keys "
+            return (f"got {describe(table)}; expected a dict with the keys "
                     "'kappa', 'numerics', 'paper', 'slowflow'.")  # fmt: skip
-        if set(table) != {"kappa", "numerics", "paper", "slowflow"}:
+        if set(table) != set(keys):
             return (
                 f"the keys are {sorted(table)}; expected 'kappa', 'numerics', 'paper', 'slowflow'."
             )
+        lists = [k for k in keys if not isinstance(table[k], np.ndarray)]
+        if lists:
+            return (f"table[{lists[0]!r}] is {describe(table[lists[0]])}; the next cells divide "
+                    "the columns, so every value must be a NumPy array (np.asarray).")  # fmt: skip
         from .kinds import as_numbers
 
         kap = as_numbers(table["kappa"], (2,), "two values of kappa, 0.01 and 0.05")
         if not np.allclose(kap, [0.01, 0.05]):
             return "call period_table([0.01, 0.05], X0, Y0) for this check."
-        num = as_numbers(table["numerics"], (2,), "one measured T per kappa")
-        if abs(num[0] / T_num - 1) > 2e-3:
-            if abs(num[0] / (2 * T_num) - 1) < 0.01:
-                return "the measured T is twice too long: T = π/|Δσ|, not 2π/|Δσ|."
-            return ("the measured T at kappa = 0.01 is off: simulate six modulation periods "
-                    "and use pendulum.modulation(run).period.")  # fmt: skip
-        paper = as_numbers(table["paper"], (2,), "one predicted T per kappa")
-        rel = 4 * math.pi / abs(0.03**2 - 0.06**2 + 2 * 0.05)
-        if abs(paper[1] / rel - 1) < 1e-6:
-            return ("the paper's T here is eq. T at a = x0, b = y0; a and b are line "
-                    "amplitudes: use multiscale.predict(kappa, x0, y0).period.")  # fmt: skip
-        slow = as_numbers(table["slowflow"], (2,), "one slow-flow T per kappa")
-        if abs(slow[0] / T_num - 1) > 0.03 or abs(paper[0] / T_num - 1) > 0.03:
-            return "the theories' T at kappa = 0.01 are far from the numerics: check the calls."
+        cols = {k: as_numbers(table[k], (2,), f"table[{k!r}]: one T per kappa") for k in keys[1:]}
+        for i, k in enumerate((0.01, 0.05)):
+            num, paper, slow = (cols[c][i] for c in keys[1:])
+            ref = [T_table[c][i] for c in keys[1:]]
+            if abs(num / ref[0] - 1) > 2e-3:
+                if abs(num / (2 * ref[0]) - 1) < 0.01:
+                    return "the measured T is twice too long: T = π/|Δσ|, not 2π/|Δσ|."
+                return (f"the measured T at kappa = {k} is off: simulate six modulation periods "
+                        "and use pendulum.modulation(run).period.")  # fmt: skip
+            release = 4 * math.pi / abs(0.03**2 - 0.06**2 + 2 * k)
+            if abs(paper / ref[1] - 1) > 1e-4 and abs(paper / release - 1) < 2e-4:
+                return (f"the paper's T at kappa = {k} is Eq. (40) evaluated at a = x0, b = y0; "
+                        "but a and b are line amplitudes, a root of Eq. (41): use "
+                        "multiscale.predict(kappa, x0, y0).period.")  # fmt: skip
+            if abs(paper / ref[1] - 1) > 1e-4:
+                return (f"the paper's T at kappa = {k} is off: use "
+                        "multiscale.predict(kappa, x0, y0).period.")  # fmt: skip
+            if abs(slow / ref[2] - 1) > 1e-4:
+                return (f"the slow flow's T at kappa = {k} is off: use "
+                        "slowflow.period(kappa, x0, y0).")  # fmt: skip
         return None
 
     return [
@@ -1363,7 +1391,8 @@ def _ch5():
                             * np.pi
                             / (np.asarray(a) ** 2 - np.asarray(b) ** 2 + 2 * np.asarray(k))
                         ),
-                        "a period is positive: take the absolute value of the denominator.",
+                        "the sign of a² − b² + 2κ only says which line is the faster one; "
+                        "the modulation period is π/|Δσ|: take the absolute value.",
                     ),
                 ],
             ),  # fmt: skip
@@ -1403,6 +1432,24 @@ def _ch5():
                         "slowflow": np.array([703.8, 127.4]),
                     },
                     "twice too long",
+                ),
+                (
+                    {
+                        "kappa": np.array([0.01, 0.05]),
+                        "numerics": np.array([T_num, 1.0]),
+                        "paper": np.array([709.888, 1.0]),
+                        "slowflow": np.array([703.773, 1.0]),
+                    },
+                    "at kappa = 0.05 is off",
+                ),
+                (
+                    {
+                        "kappa": [0.01, 0.05],
+                        "numerics": [T_num, 127.471],
+                        "paper": [709.888, 129.066],
+                        "slowflow": [703.773, 127.384],
+                    },
+                    "NumPy array",
                 ),
             ),
         ),  # fmt: skip
@@ -1686,18 +1733,26 @@ def _ch7():
         return None
 
     def theory_test(th):
-        if not isinstance(th, dict) or set(th) != {"paper", "slowflow"}:
+        keys = ("paper", "slowflow")
+        if not isinstance(th, dict) or set(th) != set(keys):
             return "expected a dict with the keys 'paper' and 'slowflow'."
         from .kinds import as_numbers
 
-        vals = [float(as_numbers(th[k], (), "a period in seconds")) for k in ("paper", "slowflow")]
-        if all(v > 90 for v in vals):
+        vals = [float(as_numbers(th[k], (), f"th[{k!r}], a period in seconds")) for k in keys]
+        refs = (STORED["T_s_paper_apparatus7"], STORED["T_s_slowflow_apparatus7"])
+        if all(abs(v / r - 1) < 2e-3 for v, r in zip(vals, refs, strict=True)):
+            return None
+        if all(abs(v / r - 1) < 2e-3 for v, r in zip(vals, refs[::-1], strict=True)):
+            return "the two periods are swapped: 'paper' is multiscale, 'slowflow' the slow flow."
+        if all(abs(v / (r * math.sqrt(G)) - 1) < 2e-3 for v, r in zip(vals, refs, strict=True)):
             return ("these look dimensionless (units of 1/ω_y): convert with "
                     "params.seconds.")  # fmt: skip
-        if not all(30 < v < 60 for v in vals):
-            return "the periods are off: the release point in units of l is x0_m / params.l."
-        if abs(vals[0] / vals[1] - 1) > 0.05:
-            return "the two theories should nearly agree at this release: check the calls."
+        for key, v, r in zip(keys, vals, refs, strict=True):
+            if abs(v / r - 1) >= 2e-3:
+                theory = "multiscale.predict" if key == "paper" else "slowflow.predict"
+                return (f"th[{key!r}] is off: the release point in units of l is "
+                        f"factor * x0_m / params.l; then {theory}(params.kappa, x0, y0).period, "
+                        "converted with params.seconds.")  # fmt: skip
         return None
 
     return [
@@ -1858,7 +1913,12 @@ def _ch7():
             minutes=15,
             solution=None,
             catches="dimensionless periods; metres for units of l",
-            mistakes=(({"paper": 135.1, "slowflow": 133.2}, "dimensionless"),),
+            mistakes=(
+                ({"paper": 135.07, "slowflow": 133.11}, "dimensionless"),
+                ({"paper": 31.0, "slowflow": 31.0}, "th['paper'] is off"),
+                ({"paper": 42.4987, "slowflow": 43.1243}, "swapped"),
+                ({"paper": 43.1243, "slowflow": 38.0}, "th['slowflow'] is off"),
+            ),
         ),  # fmt: skip
         _ex(
             "7.9",
@@ -2010,7 +2070,11 @@ def _ch8():
                 mistakes=[
                     (-kappa, "this is −κ: only the rod's share 1 − γ of the mass moves T."),
                     (-gamma * kappa, "this is −γκ; the share is 1 − γ, not γ."),
-                    (-rod, "the rod makes T shorter: check the sign."),
+                    (
+                        -rod,
+                        "check the sign: the rod slows the exchange, so dropping it (the 2-D "
+                        "theory) makes T shorter than measured.",
+                    ),
                     (100 * rod, "give a fraction, not per cent."),
                 ],
             ),  # fmt: skip
