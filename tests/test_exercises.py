@@ -17,8 +17,7 @@ import numpy as np
 import pytest
 
 import pendulum
-from pendulum import data
-from pendulum import exercises
+from pendulum import data, exercises
 from pendulum.exercises import LEVELS, kinds, registry
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -412,3 +411,218 @@ def test_derivation_exercise_references_match_the_package_steps():
     here = {sp.Symbol("delta"): 0.004, sp.Symbol("N"): 0.05, sp.Symbol("p"): 0.02,
             sp.Symbol("p_0"): p0_val}  # fmt: skip
     assert math.isclose(float(r79.subs(here)), dH**2, rel_tol=1e-9)
+
+
+# ------------------------------------------- fair checks (issue: checks that are unfair)
+def _message(exercise_id, answer) -> str:
+    return _rejected(exercises.get(exercise_id), answer)
+
+
+def test_sympy_numbers_are_numbers():
+    """A right number written in SymPy passes in three forms; its mistakes keep their notes."""
+    import sympy as sp
+
+    for answer in (sp.sqrt(7) / 35, sp.Float(0.0756), sp.sqrt(sp.Rational(4, 700))):
+        exercises.check("5.5", answer)  # a = sqrt(4 kappa / 7) at kappa = 0.01
+    for answer in (200 * sp.pi, sp.N(200 * sp.pi), 2 * sp.pi / sp.Rational(1, 100)):
+        exercises.check("1.1", answer)
+    k = sp.Symbol("kappa")
+    exercises.check("5.5", sp.sqrt(4 * k / 7).subs(k, sp.Rational(1, 100)))
+    exercises.check("2.1", (sp.Integer(50), sp.Float(0.0196)))  # a pair, each a SymPy number
+    assert "a²" in _message("5.5", sp.Rational(4, 700))
+    assert "half a beat" in _message("1.1", 100 * sp.pi)
+    msg = _message("5.5", sp.sqrt(4 * k / 7))
+    assert "still holds kappa" in msg and ".subs" in msg
+
+
+def test_truncated_series_keep_their_order_term():
+    """An expression with O(...) is judged without it (no PrintMethodNotImplementedError)."""
+    import sympy as sp
+
+    r = sp.Symbol("r", positive=True)
+    z = 1 - sp.sqrt(1 - r**2)
+    for answer in (z.series(r, 0, 6) - r**2 / 2, sp.series(z - r**2 / 2, r, 0, 6),
+                   (z.series(r, 0, 6) - r**2 / 2).removeO()):  # fmt: skip
+        exercises.check("2.3", answer)
+    assert "whole height" in _message("2.3", z.series(r, 0, 6))
+    assert "coefficient" in _message("2.3", r**4 / 4 + sp.O(r**6))
+    b = sp.Symbol("b")
+    exercises.check("7.3", sp.sqrt(1 - b**2 / 8).series(b, 0, 3))
+    assert "ω²" in _message("7.3", (1 - b**2 / 8 + sp.O(b**4)))
+    kappa, gamma = sp.symbols("kappa gamma", positive=True)
+    exercises.check("3.4", (kappa - 1 + sp.O(kappa**2)))
+    a_, b_ = sp.symbols("a b")
+    exercises.check("5.4", (2 * b_**2 - a_**2 - 4 * kappa) / 2 + sp.O(kappa**2))
+
+
+def test_equations_of_motion_in_every_equivalent_form():
+    """2.2 and 2.5: solved for the highest derivative, multiplied by a nonzero factor, both
+    sides of an Eq; and forms right only for positive values are refused."""
+    import sympy as sp
+
+    t = sp.Symbol("t")
+    m, l, g = sp.symbols("m l g", positive=True)
+    th = sp.Function("theta")(t)
+    dd = sp.diff(th, t, 2)
+    for answer in (
+        sp.Eq(dd, -g / l * sp.sin(th)),
+        -(m * l**2 * dd + m * g * l * sp.sin(th)) / (m * l**2),
+        sp.Eq(m * l**2 * dd, -m * g * l * sp.sin(th)),
+        (dd + g / l * sp.sin(th)) * (2 + sp.cos(th)),  # a factor that depends on the state
+    ):
+        exercises.check("2.2", answer)
+    assert "sign" in _message("2.2", sp.Eq(dd, g / l * sp.sin(th)))
+    assert "small-angle" in _message("2.2", dd + g / l * th)
+    for wrong in (dd + g / l * sp.sin(sp.Abs(th)), dd + g / l * sp.sqrt(sp.sin(th) ** 2),
+                  (dd + g / l * sp.sin(th)) * dd):  # fmt: skip
+        assert "not equal" in _message("2.2", wrong)
+
+    y = sp.Function("y")(t)
+    yd, ydd = sp.diff(y, t), sp.diff(y, t, 2)
+    for answer in (
+        sp.Eq(ydd, -(y * yd**2 + y) / (1 + y**2)),
+        ydd * (1 + y**2) + y * yd**2 + y,
+        sp.Eq(ydd + y**2 * ydd, -y - y * yd**2),
+    ):
+        exercises.check("2.5", answer)
+    assert "not equal" in _message("2.5", ydd * (1 + y**2) + sp.Abs(y) * yd**2 + y)
+    assert "yẏ²" in _message("2.5", sp.Eq(ydd, -y / (1 + y**2)))
+    assert "linear oscillator" in _message("2.5", ydd + y)
+
+
+def test_structured_answers_compare_every_entry(custom_answers):
+    """7.7 and 5.8: each entry against its reference; lists refused where arrays are needed."""
+    right = custom_answers["7.7"]
+    for answer in (right, {k: np.float64(v) for k, v in right.items()},
+                   {k: np.array(round(v, 3)) for k, v in right.items()}):  # fmt: skip
+        exercises.check("7.7", answer)
+    assert "th['paper'] is off" in _message("7.7", {"paper": 31, "slowflow": 31})
+    assert "th['slowflow'] is off" in _message("7.7", {**right, "slowflow": 31.0})
+    assert "swapped" in _message("7.7", {"paper": right["slowflow"], "slowflow": right["paper"]})
+    table = custom_answers["5.8"]
+    for answer in (table, {k: v.copy() for k, v in table.items()},
+                   {k: np.asarray(v, dtype=np.float32) for k, v in table.items()}):  # fmt: skip
+        exercises.check("5.8", answer)
+    for column in ("numerics", "paper", "slowflow"):
+        broken = {k: v.copy() for k, v in table.items()}
+        broken[column][1] = 1.0
+        assert "at kappa = 0.05 is off" in _message("5.8", broken), column
+    lists = {k: list(v) for k, v in table.items()}
+    assert "NumPy array" in _message("5.8", lists)
+    # a function whose result the next cell computes with must return an array
+    energy = exercises.get("1.5")._checker.reference
+    assert "NumPy array" in _message("1.5", lambda *args: list(energy(*args)))
+
+
+def test_ids_must_be_strings():
+    """check(5.10, ...) would check 5.1 (5.10 == 5.1): numbers are refused."""
+    exercises.check("5.10", "A")
+    for bad in (5.10, 5.1, 5, None):
+        with pytest.raises(ValueError, match=r'exercise_id must be a string such as "4\.2"'):
+            exercises.check(bad, "A")
+    with pytest.raises(ValueError, match=r"5\.1 and 5\.10 are the same float"):
+        exercises.get(5.10)
+
+
+def test_messages_read_well():
+    """No "got a int", no shape said twice."""
+    assert "got an int" in _message("1.3", 1)
+    assert "got a float" in _message("1.3", 1.5)
+    msg = _message("1.5", lambda x, y, vx, vy, kappa: np.zeros((2,) + np.shape(x)))
+    assert msg.count("shape") == 2 and "returned shape (2, 50)" in msg and "(shape (50,))" in msg
+    assert "got a SymPy expression" in _message("1.3", __import__("sympy").Symbol("A"))
+
+
+def test_wrong_answers_show_the_message_without_the_packages_frames(capsys):
+    """In IPython (Jupyter) a wrong answer shows its message alone."""
+    from IPython.core.interactiveshell import InteractiveShell
+
+    shell = InteractiveShell.instance()
+    try:
+        shell.run_cell("from pendulum import exercises\nexercises.check('1.1', 314.2)")
+        shell.run_cell("exercises.check('1.1', ...)")
+        shell.run_cell("exercises.check(5.10, 'A')")
+    finally:
+        InteractiveShell.clear_instance()
+    out = capsys.readouterr().out
+    assert "Exercise 1.1, not yet: this is π/Δω" in out
+    assert "replace ... by your answer" in out and "must be a string" in out
+    assert "pendulum/exercises" not in out and "kinds.py" not in out and "Traceback" not in out
+    error = pytest.raises(AssertionError, exercises.check, "1.1", 314.2).value
+    assert len(error._render_traceback_()) == 1
+
+
+def test_nothing_public_hands_out_a_reference():
+    """The repr of an Exercise, of its check and of its options shows no reference value."""
+    for eid in ("5.6", "1.3", "2.3", "1.4", "7.7"):
+        ex = exercises.get(eid)
+        text = repr(ex) + repr(ex._checker) + str(exercises.catalog())
+        for s in _expected_strings(ex):
+            assert s not in text, (eid, s)
+        assert "solution=" not in repr(ex) and "correct=" not in repr(ex)
+        public = [n for n in dir(ex) if not n.startswith("_")]
+        assert not {"checker", "solution", "mistakes"} & set(public), public
+    assert "704" not in repr(exercises.get("5.6")) and "704" not in repr(
+        exercises.get("5.6")._checker
+    )
+    opts = exercises.options("1.3")
+    assert not [n for n in vars(opts) if n not in ("id", "options")]
+
+
+def test_student_functions_run_with_a_time_limit(monkeypatch):
+    import time
+
+    checker = exercises.get("1.5")._checker
+    monkeypatch.setattr(checker, "time_limit", 0.5)
+
+    def endless(*args):
+        while True:
+            try:
+                time.sleep(0.01)
+            except Exception:  # a student's broad except does not swallow the limit
+                pass
+
+    start = time.monotonic()
+    msg = _message("1.5", endless)
+    assert "more than 0.5 s" in msg and "loop" in msg
+    assert time.monotonic() - start < 5
+    exercises.check("1.5", checker.reference)  # the limit is lifted again
+
+
+def test_stored_table_and_apparatus_periods_by_a_second_route():
+    """5.8's and 7.7's stored references: the measured T by fresh simulations; the paper's T
+    by Eq. (40) at the root of Eq. (41), written out here; the slow flow's T by the package
+    and, independently, within 1 % of the simulations."""
+    from pendulum import multiscale, slowflow
+    from pendulum.studies import record_length
+
+    for i, k in enumerate((0.01, 0.05)):
+        t_slow = slowflow.period(k, 0.03, 0.06)
+        T_num = _T(k, 0.03, 0.06, record_length(t_slow, k, n_periods=6)).period
+        assert math.isclose(T_num, S["table_numerics_0.03_0.06"][i], rel_tol=5e-5)
+        a, b = multiscale.amplitudes(k, 0.03, 0.06)
+        assert math.isclose(4 * math.pi / abs(a * a - b * b + 2 * k),
+                            S["table_paper_0.03_0.06"][i], rel_tol=1e-5)  # fmt: skip
+        assert math.isclose(t_slow, S["table_slowflow_0.03_0.06"][i], rel_tol=1e-5)
+        assert abs(S["table_slowflow_0.03_0.06"][i] / T_num - 1) < 0.01
+    # notebook 7's apparatus: l = 1 m, so T in seconds is T / sqrt(g)
+    rig = pendulum.Params(l=1.0, m=0.25, k=0.1 * 9.81 / 0.02, M_star=0.025)
+    assert math.isclose(rig.kappa, 0.05, rel_tol=1e-12)
+    a, b = multiscale.amplitudes(0.05, 0.05, 0.10)
+    paper_s = 4 * math.pi / abs(a * a - b * b + 0.1) / math.sqrt(9.81)
+    assert math.isclose(paper_s, S["T_s_paper_apparatus7"], rel_tol=1e-5)
+    slow_s = slowflow.predict(0.05, 0.05, 0.10).period / math.sqrt(9.81)
+    assert math.isclose(slow_s, S["T_s_slowflow_apparatus7"], rel_tol=1e-5)
+    T_num_s = _T(0.05, 0.05, 0.10, 1200).period / math.sqrt(9.81)
+    assert abs(S["T_s_slowflow_apparatus7"] / T_num_s - 1) < 0.01
+
+
+def test_dropping_the_rod_makes_T_shorter():
+    """8.3's sign: the 2-D sphere without the rod has a shorter T than the exact model, by
+    about (1 - gamma) kappa (exercise 8.3's apparatus)."""
+    sphere = _T(0.05, 0.05, 0.10, 1200, model="sphere").period
+    exact = _T(0.05, 0.05, 0.10, 1200, model="exact", gamma=0.3).period
+    share = sphere / exact - 1
+    assert share < 0
+    assert abs(share / (-(1 - 0.3) * 0.05) - 1) < 0.3
+    assert "makes T shorter" in _message("8.3", -share)
