@@ -25,8 +25,18 @@ comment lines and gets the stub; a markdown cell (a written answer) becomes an
 
 Every output is cleared and every execution count removed in the student copy:
 outputs after an exercise would give away its result, and students run the
-notebook themselves. The script checks its own output and fails (exit status 1)
-if a marker or a line of solution code is left.
+notebook themselves. The book's folding (the tags ``hide-cell``, ``hide-input``,
+``hide-output`` and their ``mystnb`` prompts) is dropped, and so are cells tagged
+``remove-cell`` (the book's hidden guards). The script checks its own output and
+fails (exit status 1) if a marker or a line of solution code is left.
+
+The markdown reads as plain Jupyter markdown: MyST roles become words or links
+(``{numref}`` a figure of the notebook becomes "the figure below"/"above",
+``{cite:p}`` an author–year citation from ``book/references.bib``, ``{doc}`` a
+link), and links to the book's chapters (``../05_multiscale.md``) lead to the
+built book's pages, at ``html.baseurl`` of ``_config.yml`` or, where that is
+empty, at the GitHub Pages address of ``repository.url`` (:func:`book_url`).
+Links to the other notebooks stay relative: their student copies lie beside.
 
 The student copy starts with a note and a code cell (tagged ``install``) that
 installs the course's package with pip when it is not importable (Colab,
@@ -108,6 +118,117 @@ def install_cell(url: str, branch: str = "main"):
     return cell
 
 
+def book_url(config: Path | str = DEFAULT_CONFIG) -> str:
+    """The built book's address, ending in ``/``: ``html.baseurl`` of ``_config.yml``, or the
+    GitHub Pages address of ``repository.url`` (``https://github.com/OWNER/REPO`` is served
+    at ``https://OWNER.github.io/REPO/``)."""
+    import yaml
+
+    with open(config, encoding="utf-8") as fh:
+        cfg = yaml.safe_load(fh) or {}
+    base = str((cfg.get("html") or {}).get("baseurl") or "").strip()
+    if not base:
+        url = str((cfg.get("repository") or {}).get("url", "")).strip().rstrip("/")
+        m = re.fullmatch(r"https://github\.com/([^/]+)/([^/]+?)(?:\.git)?", url)
+        if not m:
+            raise ValueError(
+                f"html.baseurl in {config} is empty and repository.url is not a GitHub "
+                f"repository (https://github.com/OWNER/REPO), got {url!r}: set html.baseurl"
+            )
+        base = f"https://{m[1].lower()}.github.io/{m[2]}/"
+    return base.rstrip("/") + "/"
+
+
+ROLE = re.compile(r"\{(?P<role>[a-z]+(?::[a-z]+)?)\}`(?P<arg>[^`]*)`")
+LINK = re.compile(r"\]\((?P<target>[^)\s]+)\)")
+FOLDING = ("hide-cell", "hide-input", "hide-output")
+
+
+def _citations(bib: Path) -> dict[str, tuple[str, str]]:
+    """``{key: (authors, year)}`` from a BibTeX file: "Nayfeh and Mook", "1995"."""
+    out = {}
+    if not bib.is_file():
+        return out
+    for m in re.finditer(r"@\w+\{([^,\s]+),(.*?)\n\}", bib.read_text(encoding="utf-8"), re.S):
+        body = m.group(2)
+        author = re.search(r"\bauthor\s*=\s*\{(.*)\},?\s*$", body, re.M)
+        year = re.search(r"\byear\s*=\s*\{?(\d{4})", body)
+        names = [a.split(",")[0].strip(" {}") for a in (author[1] if author else "").split(" and ")]
+        names = [n for n in names if n]
+        who = names[0] if len(names) == 1 else (
+            f"{names[0]} and {names[1]}" if len(names) == 2 else f"{names[0]} et al."
+        ) if names else m.group(1)  # fmt: skip
+        out[m.group(1)] = (who, year[1] if year else "n.d.")
+    return out
+
+
+def _labels_of_figures(nb) -> dict[str, int]:
+    """``{label: cell index}`` of the figures the notebook's cells make."""
+    out = {}
+    for i, cell in enumerate(nb.cells):
+        name = (cell.metadata.get("mystnb", {}).get("figure") or {}).get("name")
+        if name:
+            out[name] = i
+    return out
+
+
+def plain_markdown(text: str, *, here: int, figures: dict[str, int], book: str,
+                   page: str = "book/exercises/", bib: dict | None = None) -> str:  # fmt: skip
+    """MyST markdown of cell ``here`` as plain (Jupyter) markdown; see the module docstring.
+
+    ``book`` is the built book's address (:func:`book_url`), ``page`` the folder of the
+    notebook inside the book (for relative links), ``bib`` from :func:`_citations`.
+    """
+    bib = bib or {}
+
+    def html_of(target: str) -> str:
+        path, _, anchor = target.partition("#")
+        parts = []
+        for piece in (page.rstrip("/") + "/" + path).split("/"):
+            if piece == "..":
+                parts.pop()
+            elif piece not in ("", "."):
+                parts.append(piece)
+        stem = "/".join(parts).removesuffix(".md").removesuffix(".ipynb")
+        return f"{book}{stem}.html" + (f"#{anchor}" if anchor else "")
+
+    def role(m) -> str:
+        name, arg = m["role"], m["arg"]
+        text, _, target = arg.partition("<")
+        text, target = text.strip(), target.rstrip(">").strip()
+        if name in ("numref", "ref", "eq"):
+            label = target or text
+            if label in figures:
+                words = "the figure " + ("below" if figures[label] > here else "above")
+                before = m.string[: m.start()].rstrip(" ")
+                return words.capitalize() if not before or before[-1] in ".!?\n" else words
+            return text if target else f"[{label}]({book}search.html?q={label})"
+        if name.startswith("cite"):
+            keys = [k.strip() for k in arg.split(",")]
+            found = [bib.get(k, (k, "")) for k in keys]
+            if name == "cite:t":
+                return "; ".join(f"{w} ({y})" for w, y in found)
+            return "(" + "; ".join(f"{w}, {y}" if y else w for w, y in found) + ")"
+        if name == "doc":
+            return f"[{text or target}]({html_of((target or text) + '.md')})"
+        if name == "math":
+            return f"${arg}$"
+        return text or arg
+
+    def link(m) -> str:
+        target = m["target"]
+        if "://" in target or target.startswith(("#", "mailto:")):
+            return m.group(0)
+        path = target.partition("#")[0]
+        if path.endswith(".ipynb") and "/" not in path:
+            return m.group(0)  # a sibling notebook: its student copy lies beside this one
+        if path.endswith((".md", ".ipynb")):
+            return f"]({html_of(target)})"
+        return m.group(0)
+
+    return LINK.sub(link, ROLE.sub(role, text))
+
+
 class MarkerError(ValueError):
     """Solution markers that do not pair up."""
 
@@ -175,15 +296,24 @@ def _set_tags(cell, tags: list[str]) -> None:
         cell.metadata.pop("tags", None)
 
 
-def make_student_notebook(nb, name: str = "notebook", repository: tuple[str, str] | None = None):
+def make_student_notebook(
+    nb,
+    name: str = "notebook",
+    repository: tuple[str, str] | None = None,
+    *,
+    book: str | None = None,
+    bib: dict | None = None,
+):
     """The student copy of an instructor notebook.
 
     ``repository`` is ``(url, branch)`` for the install cell; default: from
-    ``_config.yml`` (:func:`repository_url`). Returns ``(student_nb,
-    removed_lines, n_stubs)``; the input is not changed.
+    ``_config.yml`` (:func:`repository_url`). ``book`` is the built book's address
+    for links (default :func:`book_url`), ``bib`` the citations (default: from
+    ``book/references.bib``). Returns ``(student_nb, removed_lines, n_stubs)``; the
+    input is not changed.
     """
     url, branch = repository if repository is not None else repository_url()
-    nb = copy.deepcopy(nb)
+    nb = _for_jupyter(copy.deepcopy(nb), book, bib)
     label = None
     removed: list[str] = []
     n_stubs = 0
@@ -229,6 +359,26 @@ def make_student_notebook(nb, name: str = "notebook", repository: tuple[str, str
     note.id, install.id = "student-copy-note", "install-package"  # fixed: stable diffs
     nb.cells[at:at] = [note, install]
     return nb, removed, n_stubs
+
+
+def _for_jupyter(nb, book: str | None, bib: dict | None):
+    """Drop the book's hidden cells and folding; MyST markdown as plain markdown."""
+    book = book if book is not None else book_url()
+    if bib is None:
+        bib = _citations(DEFAULT_CONFIG.parent / "book" / "references.bib")
+    nb.cells = [c for c in nb.cells if "remove-cell" not in _tags(c)]
+    figures = _labels_of_figures(nb)
+    for i, cell in enumerate(nb.cells):
+        _set_tags(cell, [t for t in _tags(cell) if t not in FOLDING])
+        mystnb = cell.metadata.get("mystnb")
+        if isinstance(mystnb, dict):
+            for key in ("code_prompt_show", "code_prompt_hide"):
+                mystnb.pop(key, None)
+            if not mystnb:
+                cell.metadata.pop("mystnb")
+        if cell.cell_type == "markdown":
+            cell.source = plain_markdown(cell.source, here=i, figures=figures, book=book, bib=bib)
+    return nb
 
 
 def _code(line: str) -> str:
@@ -284,13 +434,17 @@ def build(sources, dst, *, config: Path | str = DEFAULT_CONFIG, log=print) -> in
     notebook is then not written; the message goes to ``log``).
     """
     repository = repository_url(config)
+    book = book_url(config)
+    bib = _citations(Path(config).resolve().parent / "book" / "references.bib")
     dst = Path(dst)
     dst.mkdir(parents=True, exist_ok=True)
     status = 0
     for path in _notebooks([Path(s) for s in sources]):
         nb = nbformat.read(path, as_version=4)
         try:
-            student, removed, n = make_student_notebook(nb, path.name, repository)
+            student, removed, n = make_student_notebook(
+                nb, path.name, repository, book=book, bib=bib
+            )
         except MarkerError as exc:
             log(f"make_student_notebooks: {exc}")
             status = 1

@@ -200,11 +200,12 @@ def test_every_exercise_is_a_stub_and_outputs_are_cleared(student_dir, name):
     for c in student.cells:
         if c.cell_type == "code":
             assert c.outputs == [] and c.execution_count is None
-    # Every cell survives, in order (solutions become stubs or answer placeholders).
-    # plus the note and the install cell at the top
-    assert len(student.cells) == len(instructor.cells) + 2
-    assert student.cells[0].source == instructor.cells[0].source
-    assert [c.cell_type for c in student.cells[3:]] == [c.cell_type for c in instructor.cells[1:]]
+    # Every cell survives, in order (solutions become stubs or answer placeholders),
+    # plus the note and the install cell at the top; the book's hidden guards are dropped.
+    kept = [c for c in instructor.cells if "remove-cell" not in c.metadata.get("tags", [])]
+    assert len(student.cells) == len(kept) + 2
+    assert student.cells[0].source.splitlines()[0] == instructor.cells[0].source.splitlines()[0]
+    assert [c.cell_type for c in student.cells[3:]] == [c.cell_type for c in kept[1:]]
 
 
 def _config_repository():
@@ -236,6 +237,58 @@ def test_committed_student_copies_are_current(student_dir, name):
     assert [(c.cell_type, c.source, c.metadata.get("tags", [])) for c in committed.cells] == [
         (c.cell_type, c.source, c.metadata.get("tags", [])) for c in fresh.cells
     ], f"{path.relative_to(ROOT)} is out of date: run `make exercises`"
+
+
+def _book_url():
+    """The built book's address, read here from _config.yml independently of the script."""
+    import yaml
+
+    cfg = yaml.safe_load((ROOT / "_config.yml").read_text())
+    base = (cfg.get("html") or {}).get("baseurl") or ""
+    if not base:
+        owner, repo = _config_repository()[0].removeprefix("https://github.com/").split("/")[:2]
+        base = f"https://{owner.lower()}.github.io/{repo}/"
+    return base.rstrip("/") + "/"
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_student_copies_read_as_plain_jupyter_markdown(student_dir, name):
+    """No MyST role is left, and a link to a chapter leads to the built book's page."""
+    student = nbformat.read(student_dir / name, as_version=4)
+    md = "\n".join(c.source for c in student.cells if c.cell_type == "markdown")
+    assert not re.search(r"\{[a-z]+(:[a-z]+)?\}`", md), re.findall(r"\{[a-z:]+\}`[^`]*`", md)
+    assert not re.search(r"```\{|:::\{", md), "a MyST directive in a student copy"
+    targets = re.findall(r"\]\(([^)\s]+)\)", md)
+    assert targets, "the notebooks link to their chapters"
+    for target in targets:
+        if target.endswith(".ipynb"):  # a sibling notebook: its student copy lies beside
+            assert "/" not in target and (COMMITTED / target).name in NAMES, target
+        else:
+            assert target.startswith(_book_url() + "book/") and ".html" in target, target
+            page = target.removeprefix(_book_url()).split(".html")[0]
+            assert (ROOT / f"{page}.md").exists() or (ROOT / f"{page}.ipynb").exists(), page
+    for cell in student.cells:  # the book's folding is not carried into Jupyter
+        assert not {"hide-cell", "hide-input", "hide-output", "remove-cell"} & set(
+            cell.metadata.get("tags", [])
+        )
+        assert "code_prompt_show" not in cell.metadata.get("mystnb", {})
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_the_book_folds_every_worked_answer(name):
+    """On the web every solution cell (code and output) and every check's output is folded,
+    and a written model answer sits in a dropdown."""
+    nb = nbformat.read(EXERCISES / name, as_version=4)
+    for cell in nb.cells:
+        tags = cell.metadata.get("tags", [])
+        solution = "solution" in tags or _START in cell.source
+        if cell.cell_type == "code" and solution:
+            assert "hide-cell" in tags, cell.source[:80]
+        elif cell.cell_type == "code" and "check" in tags:
+            assert "hide-output" in tags or "hide-cell" in tags, cell.source[:80]
+        elif cell.cell_type == "markdown" and solution:
+            src = cell.source.strip()
+            assert src.startswith("<details>") and src.endswith("</details>"), src[:80]
 
 
 def test_no_stray_student_copies():
@@ -363,3 +416,45 @@ def test_cli_fails_on_a_broken_notebook(tmp_path):
     )
     assert run.returncode == 1 and "without" in run.stderr
     assert not (tmp_path / "out" / "broken.ipynb").exists()
+
+
+def test_markdown_for_jupyter(script, tmp_path):
+    """Roles become words, chapter links the book's pages, at the configured address."""
+    cfg = tmp_path / "_config.yml"
+    cfg.write_text("repository:\n  url: https://github.com/Some-Org/the-course\n")
+    assert script.book_url(cfg) == "https://some-org.github.io/the-course/"
+    cfg.write_text("html:\n  baseurl: https://course.example.org/pendulum\nrepository:\n  url: x\n")
+    assert script.book_url(cfg) == "https://course.example.org/pendulum/"
+    cfg.write_text("repository:\n  url: https://gitlab.com/o/r\n")
+    with pytest.raises(ValueError, match="html.baseurl"):
+        script.book_url(cfg)
+    book = "https://o.github.io/r/"
+    text = (
+        "{numref}`fig-a` shows it, as in [chapter 5](../05_multiscale.md#the-ordering) and "
+        "[Exercises 1](01_lissajous_and_energy.ipynb) ({numref}`fig-b`), after "
+        "{cite:p}`Jia2020,Nayfeh` and {cite:t}`Jia2020`; see {doc}`the errata <../errata>`."
+    )
+    bib = {"Jia2020": ("Jia et al.", "2020")}
+    out = script.plain_markdown(text, here=3, figures={"fig-a": 1, "fig-b": 5}, book=book, bib=bib)
+    assert out == (
+        "The figure above shows it, as in [chapter 5](https://o.github.io/r/book/"
+        "05_multiscale.html#the-ordering) and [Exercises 1](01_lissajous_and_energy.ipynb) "
+        "(the figure below), after (Jia et al., 2020; Nayfeh) and Jia et al. (2020); see "
+        "[the errata](https://o.github.io/r/book/errata.html)."
+    )
+    cites = script._citations(ROOT / "book" / "references.bib")
+    assert cites["Jia2020"] == ("Jia et al.", "2020")
+
+
+def test_folding_and_hidden_cells_are_dropped(script):
+    nb = _nb(
+        nbformat.v4.new_markdown_cell("# Title"),
+        nbformat.v4.new_code_cell("assert True  # a guard", metadata={"tags": ["remove-cell"]}),
+        nbformat.v4.new_code_cell(
+            'exercises.check("1.1", x)',
+            metadata={"tags": ["check", "hide-output"], "mystnb": {"code_prompt_show": "S"}},
+        ),
+    )
+    student, _, _ = script.make_student_notebook(nb, repository=REPO, book="https://b/")
+    assert [c.source for c in student.cells][3:] == ['exercises.check("1.1", x)']
+    assert student.cells[3].metadata == {"tags": ["check"]}

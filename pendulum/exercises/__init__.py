@@ -51,8 +51,12 @@ class NotYet(_Short, AssertionError):
     """A wrong answer (an ``AssertionError``): the message says what looks wrong."""
 
 
-class NotAnswered(_Short, NotImplementedError):
-    """An answer cell still holding its placeholder ``...``."""
+class _Unanswered(_Short, NotImplementedError):
+    """An answer cell still holding its placeholder ``...``. Named ``NotImplementedError``,
+    as the stubs of a student copy raise it, so that a grader counts both alike."""
+
+
+_Unanswered.__name__ = _Unanswered.__qualname__ = "NotImplementedError"
 
 
 class UnknownExercise(_Short, ValueError):
@@ -196,7 +200,7 @@ def check(exercise_id, answer) -> None:
     __tracebackhide__ = True  # pytest and IPython: the frames of this package are not shown
     ex = get(exercise_id)
     if answer is Ellipsis:
-        raise NotAnswered(f"Exercise {ex.id}: replace ... by your answer")
+        raise _Unanswered(f"Exercise {ex.id}: replace ... by your answer")
     try:
         ex._checker(answer)
     except Wrong as wrong:

@@ -467,6 +467,7 @@ class Function(_Checker):
     time_limit: float = TIME_LIMIT  # seconds per test case
 
     def _run(self, fn, args, kwargs):
+        __tracebackhide__ = True  # a stub's NotImplementedError: show the student's frame only
         try:
             with time_limit(self.time_limit):
                 return fn(*args, **kwargs)
@@ -493,6 +494,7 @@ class Function(_Checker):
         return _close(np.asarray(got, float), np.asarray(want, float), self.rtol, self.atol)
 
     def __call__(self, answer):
+        __tracebackhide__ = True
         if not callable(answer):
             raise Wrong(f"got {describe(answer)}; expected {self.what}. Pass the function itself.")
         cases = self.cases()
