@@ -542,17 +542,20 @@ def test_wrong_answers_show_the_message_without_the_packages_frames(capsys):
         shell.run_cell("from pendulum import exercises\nexercises.check('1.1', 314.2)")
         shell.run_cell("exercises.check('1.1', ...)")
         shell.run_cell("exercises.check(5.10, 'A')")
+        out = capsys.readouterr().out
         shell.run_cell(
             "def stub(*args):\n    raise NotImplementedError('Exercise 1.5: E = T + V')\n"
             "exercises.check('1.5', stub)"
         )
+        stub = capsys.readouterr().out
     finally:
         InteractiveShell.clear_instance()
-    out = capsys.readouterr().out
     assert "Exercise 1.1, not yet: this is π/Δω" in out
     assert "replace ... by your answer" in out and "must be a string" in out
-    assert "Exercise 1.5: E = T + V" in out and "skipping hidden" in out  # the stub's own frame
     assert "pendulum/exercises" not in out and "kinds.py" not in out and "Traceback" not in out
+    # a stub of the student's own: its frame is shown, the package's three are skipped
+    assert "Exercise 1.5: E = T + V" in stub and "skipping hidden 3 frame" in stub
+    assert "kinds.py" not in stub and "pendulum/exercises" not in stub
     error = pytest.raises(AssertionError, exercises.check, "1.1", 314.2).value
     assert len(error._render_traceback_()) == 1
 
