@@ -9,7 +9,10 @@ stored outputs) this extension
   whose repository URL is ``repository.url`` of ``_config.yml``);
 - puts a "Your copy" box under the page's title with a download link to that copy;
 - points the page's launch buttons (Binder, Colab) at the committed student copy,
-  ``book/exercises/student/NAME.ipynb``, instead of the instructor notebook.
+  ``book/exercises/student/NAME.ipynb``, instead of the instructor notebook, and the
+  header's ``.ipynb`` download at the built student copy; the page's source copy in
+  ``_sources/`` is replaced by the student copy too, so the built book hands out the
+  instructor notebook only where the instructors' page links it (``{download}``).
   ``make exercises`` writes those copies and ``tests/test_student_notebooks.py`` checks
   that they are current: Binder and Colab open files of the repository, so the copy
   they launch must be committed, not only built.
@@ -90,8 +93,23 @@ def _retarget(obj, old: str, new: str) -> None:
             _retarget(item, old, new)
 
 
+def _download_student_copy(obj, source: str, copy: str) -> None:
+    """The header's download button for ``source`` (``_sources/...ipynb``) gets ``copy``."""
+    if isinstance(obj, dict):
+        url = obj.get("url")
+        if isinstance(url, str) and "://" not in url and url.endswith(source):
+            obj["url"] = copy
+            obj["tooltip"] = "Download the student copy (stubs to fill in, no solutions)"
+        for value in obj.values():
+            _download_student_copy(value, source, copy)
+    elif isinstance(obj, list):
+        for item in obj:
+            _download_student_copy(item, source, copy)
+
+
 def launch_student_copy(app, pagename, templatename, context, doctree) -> None:
-    """Launch buttons of an exercise page open the committed student copy."""
+    """Launch buttons of an exercise page open the committed student copy; its header's
+    .ipynb download gives the built one."""
     if not _is_exercise(pagename):
         return
     name = pagename.rsplit("/", 1)[1]
@@ -99,6 +117,9 @@ def launch_student_copy(app, pagename, templatename, context, doctree) -> None:
         context.get("header_buttons", []),
         f"{FOLDER}/{name}.ipynb",
         f"{FOLDER}/student/{name}.ipynb",
+    )
+    _download_student_copy(
+        context.get("header_buttons", []), f"_sources/{pagename}.ipynb", _href(pagename)
     )
 
 
@@ -116,6 +137,10 @@ def write_copies(app, exception) -> None:
     )
     for message in messages:
         LOGGER.info(message)
+    sources = Path(app.outdir) / "_sources" / FOLDER  # the page's source copy: the student's
+    for copy in (Path(app.outdir) / STATIC).glob("*.ipynb"):
+        if (sources / copy.name).is_file():
+            (sources / copy.name).write_bytes(copy.read_bytes())
     if status:
         LOGGER.warning("student copies: %s", "; ".join(m for m in messages if "solution" in m))
 

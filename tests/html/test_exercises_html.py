@@ -7,7 +7,11 @@
 - In-chapter exercises are numbered per chapter ("Exercise 4.2"), as their ids.
 - Each exercise notebook's page offers its student copy for download, the file is
   there, has stubs and no solutions, and the page's launch buttons open the
-  committed student copy.
+  committed student copy; so does the header's .ipynb download, and the page's
+  copy in ``_sources/``.
+- No worked answer shows unfolded on an exercise notebook's page: solution code, the
+  outputs of solution cells, "✓ Exercise N.M: correct" and the model answers sit
+  inside ``<details>`` dropdowns. The instructors' page links the instructor edition.
 """
 
 from __future__ import annotations
@@ -16,8 +20,10 @@ import html
 import json
 import os
 import re
+from html.parser import HTMLParser
 from pathlib import Path
 
+import nbformat
 import pytest
 
 from pendulum import exercises
@@ -112,3 +118,76 @@ def test_student_copy_download_and_launch(docname):
     launch = re.findall(r'href="(https://(?:mybinder\.org|colab\.research)[^"]+)"', markup)
     assert launch, f"{docname}: no launch buttons"
     assert all(f"book/exercises/student/{name}.ipynb" in html.unescape(u) for u in launch), launch
+
+
+class _Unfolded(HTMLParser):
+    """The text of a page outside every ``<details>`` (and outside scripts and styles)."""
+
+    def __init__(self):
+        super().__init__(convert_charrefs=True)
+        self.depth, self.skip, self.parts = 0, 0, []
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "details":
+            self.depth += 1
+        elif tag in ("script", "style"):
+            self.skip += 1
+
+    def handle_endtag(self, tag):
+        if tag == "details":
+            self.depth = max(0, self.depth - 1)
+        elif tag in ("script", "style"):
+            self.skip = max(0, self.skip - 1)
+
+    def handle_data(self, data):
+        if not self.depth and not self.skip:
+            self.parts.append(data)
+
+
+def _unfolded(markup: str) -> str:
+    parser = _Unfolded()
+    parser.feed(markup)
+    return "".join(parser.parts)
+
+
+@pytest.mark.parametrize("docname", NOTEBOOKS)
+def test_no_worked_answer_unfolded(docname):
+    """What a solution cell prints, its code, a check's ✓ and a model answer are folded."""
+    markup = _page(docname)
+    article = markup[markup.index('<article class="bd-article"') :]
+    shown = _unfolded(article)
+    assert "--- solution" not in shown and "end solution" not in shown
+    assert not re.search(r"✓ Exercise \d+\.\d+: correct", shown), docname
+    assert "Model answer" not in shown and "Rubric" not in shown
+    assert "Show the worked solution" in article and "Show the check" in article
+    nb = nbformat.read(ROOT / f"{docname}.ipynb", as_version=4)
+    for cell in nb.cells:
+        if cell.cell_type != "code" or "# --- solution" not in cell.source:
+            continue
+        for out in cell.outputs:  # printed results of a solution cell
+            for line in out.get("text", "").splitlines():
+                if len(line.strip()) >= 12:
+                    assert html.escape(line.strip()) not in html.escape(shown), (docname, line)
+
+
+@pytest.mark.parametrize("docname", NOTEBOOKS)
+def test_header_download_gives_the_student_copy(docname):
+    markup = _page(docname)
+    name = docname.rsplit("/", 1)[1]
+    assert f"_sources/{docname}.ipynb" not in markup, "the header still offers the instructor copy"
+    source = BUILD / "_sources" / f"{docname}.ipynb"
+    if source.is_file():
+        text = source.read_text(encoding="utf-8")
+        assert "# --- solution" not in text and "NotImplementedError" in text
+    buttons = re.findall(r'href="([^"]*_static/student/' + re.escape(name) + r'\.ipynb)"', markup)
+    assert len(buttons) >= 2, "the Your-copy box and the header's .ipynb download"
+
+
+def test_instructors_page_links_the_instructor_edition():
+    markup = _page("book/instructors")
+    links = re.findall(r'href="([^"]*_downloads/[^"]+\.ipynb)"', markup)
+    names = {link.rsplit("/", 1)[1] for link in links}
+    assert names == {f"{p.rsplit('/', 1)[1]}.ipynb" for p in NOTEBOOKS}, names
+    for link in links:
+        text = (BUILD / "book" / link).resolve().read_text(encoding="utf-8")
+        assert "# --- solution" in text, link  # the instructor notebook, with its solutions
