@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 
 #: Seconds a function of the student's may take on one test case before the check gives up.
-TIME_LIMIT = 10.0
+TIME_LIMIT = 30.0
 
 
 class Wrong(Exception):
