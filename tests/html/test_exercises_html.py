@@ -161,13 +161,17 @@ def test_no_worked_answer_unfolded(docname):
     assert "Model answer" not in shown and "Rubric" not in shown
     assert "Show the worked solution" in article and "Show the check" in article
     nb = nbformat.read(ROOT / f"{docname}.ipynb", as_version=4)
-    for cell in nb.cells:
-        if cell.cell_type != "code" or "# --- solution" not in cell.source:
-            continue
-        for out in cell.outputs:  # printed results of a solution cell
-            for line in out.get("text", "").splitlines():
-                if len(line.strip()) >= 12:
-                    assert html.escape(line.strip()) not in html.escape(shown), (docname, line)
+
+    def printed(cell) -> set[str]:
+        return {line.strip() for o in cell.outputs for line in o.get("text", "").splitlines()}
+
+    code = [c for c in nb.cells if c.cell_type == "code"]
+    solved = [c for c in code if "# --- solution" in c.source]
+    elsewhere = set().union(*(printed(c) for c in code if c not in solved))  # the package's own
+    for cell in solved:  # printed results of a solution cell
+        for line in printed(cell) - elsewhere:
+            if len(line) >= 12:
+                assert html.escape(line) not in html.escape(shown), (docname, line)
 
 
 @pytest.mark.parametrize("docname", NOTEBOOKS)
