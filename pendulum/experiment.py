@@ -47,6 +47,8 @@ from typing import Any
 import numpy as np
 
 from .params import check_finite, check_positive
+from .lab_kappa import GAMMA_RANGE
+from .lab_result import MeasuredModulation
 from .records import Modulation, Trajectory
 from .simulation import DEFAULT_GAMMA
 from .spectral import ModulationWarning, modulation
@@ -411,11 +413,12 @@ def estimate_rotation(
     return float(rotation), "auto: directions of the sigma_x and sigma_y lines"
 
 
-def release_amplitudes(tau, x, y, num: Modulation, *, damping=0.0, shift=0.0):
+def release_amplitudes(tau, x, y, num: Modulation, *, damping=0.0, shift=0.0,
+                       swings=RELEASE_SWINGS):  # fmt: skip
     """Release amplitudes ``(x0, y0)``, from the first swings of the record.
 
     Fits ``exp(-damping t) (a cos σt + b sin σt) + c`` to each component over its
-    first :data:`RELEASE_SWINGS` swings (σ = its main line) and takes the
+    first ``swings`` (default :data:`RELEASE_SWINGS`) swings (σ = its main line) and takes the
     amplitude ``sqrt(a² + b²)``, undoing the decay since release (``shift``,
     in ``1/ω_y``, when the release time is known). Over a few swings the slow
     flow hardly moves the amplitudes (released from rest they start at a
@@ -424,7 +427,7 @@ def release_amplitudes(tau, x, y, num: Modulation, *, damping=0.0, shift=0.0):
     component with no line).
     """
     out = []
-    span = RELEASE_SWINGS * 2 * math.pi
+    span = swings * 2 * math.pi
     m = tau <= tau[0] + span
     tt = tau[m] - tau[0]
     env = np.exp(-damping * tt)
@@ -436,6 +439,31 @@ def release_amplitudes(tau, x, y, num: Modulation, *, damping=0.0, shift=0.0):
         A = np.column_stack([np.ones_like(tt), env * np.cos(f * tt), env * np.sin(f * tt)])
         coef, *_ = np.linalg.lstsq(A, sig[m], rcond=None)
         out.append(float(math.hypot(coef[1], coef[2]) * math.exp(damping * (shift + tau[0]))))
+    return tuple(out)
+
+
+def release_errors(tau, x, y, num: Modulation, release, *, damping=0.0, shift=0.0,
+                   rotation_error=None, noise=(0.0, 0.0)):  # fmt: skip
+    """Standard errors of :func:`release_amplitudes` ``(x0, y0)``, units of ``l``.
+
+    Three parts in quadrature: the fit's bias from the exchange of energy
+    during the fitted swings (it grows as the square of the fitted span, so a
+    third of the difference between fits over :data:`RELEASE_SWINGS` and
+    twice that estimates it); the tracking noise (``noise`` in units of ``l``,
+    ``s sqrt(2/N)`` over the ``N`` fitted samples); and the tilt's error,
+    which moves ``y0 δθ`` into x and ``x0 δθ`` into y.
+    """
+    dt = float(tau[1] - tau[0])
+    n_fit = max(3.0, RELEASE_SWINGS * 2 * math.pi / dt)
+    longer = release_amplitudes(tau, x, y, num, damping=damping, shift=shift,
+                                swings=2 * RELEASE_SWINGS)  # fmt: skip
+    out = []
+    other = (release[1], release[0])
+    for i in (0, 1):
+        bias = abs(longer[i] - release[i]) / 3
+        stat = float(noise[i]) * math.sqrt(2 / n_fit)
+        tilt = 0.0 if rotation_error is None else abs(other[i]) * float(rotation_error)
+        out.append(math.sqrt(bias * bias + stat * stat + tilt * tilt))
     return tuple(out)
 
 
@@ -581,7 +609,7 @@ def _kappa_or_none(num, release, rms, model, gamma):
 
 def _window_errors(tau, xc, yc, rotate, rotation, windows, n_lines, method, model, gamma,
                    shift, release, num_full, omega_y, damping, damping_err, kappa,
-                   rms_full):  # fmt: skip
+                   rms_full, windows_out=None):  # fmt: skip
     """Standard errors from the scatter over overlapping sub-windows of the record.
 
     Each window is measured as the whole record is (its own damping, tilt and
@@ -637,6 +665,8 @@ def _window_errors(tau, xc, yc, rotate, rotation, windows, n_lines, method, mode
         for k, v in vals.items():
             if v is not None:
                 rows.setdefault(k, []).append(float(v))
+        if windows_out is not None:
+            windows_out.append({"t0": float(tau[m][0]), "t1": float(tau[m][-1]), **vals})
     scale = math.sqrt(w / D)
     errors = {k: float(np.std(v, ddof=1) * scale) for k, v in rows.items() if len(v) >= 2}
     if "period" in errors:
@@ -667,8 +697,9 @@ def analyse(
     min_periods: float = 2.0,
     model: str = "sphere",
     gamma: float | None = DEFAULT_GAMMA,
+    gamma_range: tuple[float, float] | None = GAMMA_RANGE,
     windows: int = 4,
-) -> Modulation:
+) -> MeasuredModulation:
     """Measure the modulation of a tracked pendulum, in the paper's units.
 
     Parameters
@@ -881,61 +912,142 @@ def analyse(
     t_mid = shift + duration / 2
     release = release_amplitudes(tau, xd, yd, num, damping=damping, shift=shift)
     rms = _rms_decay(damping, shift, shift + duration)
-    kappa, kappa_note = _kappa_or_none(num, release, rms, model, gamma)
-    meta: dict[str, Any] = {
-        "length": length,
-        "g": g,
-        "omega_y": omega_y,
-        "scale": scale,
-        "rotate": rotate,
-        "rotation": float(rotation),
-        "rotation_method": rotation_method,
-        "offset_m": offset,
-        **note,
-        "n_input": len(t),
-        "n_samples": len(tau),
-        "max_step_s": max_step,
-        "dt": dt,
-        "dt_s": float(dt_s),
-        "duration": duration,
-        "duration_s": duration / omega_y,
-        "t_release": t_release,
-        "since_release_s": shift / omega_y,
-        "phase_reference": "release" if t_release is not None else "first frame",
-        "n_periods": None if num.period is None else duration / num.period,
-        "period_s": None if num.period is None else num.period / omega_y,
-        "frequencies_hz": {
+    kappa_sf, kappa_note = _kappa_or_none(num, release, rms, model, gamma)
+    noise_m = {c: floor[c] * math.sqrt(len(tau) / 6) * length for c in ("x", "y")}
+    errors, error_method = _window_errors(
+        tau, xc, yc, rotate, rotation, windows, n_lines, method, model, gamma, shift, release,
+        num, omega_y, damping, damping_err, kappa_sf, rms, windows_out=(window_rows := []),
+    )  # fmt: skip
+    flags = []
+    if error_method.startswith("none: record too short"):
+        flags.append(
+            "the record is too short for sub-windows: the statistical error comes from a "
+            "parametric bootstrap only"
+        )
+    rotation_error = errors.get("rotation")
+    release_err = release_errors(
+        tau, xd, yd, num, release, damping=damping, shift=shift,
+        rotation_error=rotation_error if rotate == "auto" else None,
+        noise=(noise_m["x"] / length, noise_m["y"] / length),
+    )  # fmt: skip
+    kappa = kappa_error = None
+    budget: dict[str, float] = {}
+    kappa_method = ""
+    ratio = None
+    if num.delta_sigma is not None and num.sigma_y is not None and min(release) > 0:
+        ratio = abs(num.delta_sigma) / num.sigma_y
+    if ratio is not None and windows != 0:
+        from .lab_kappa import fit_kappa, kappa_budget, refine_release
+
+        try:
+            fit = fit_kappa(ratio, release, max(0.0, damping), shift, duration,
+                            start=kappa_sf, model=model, gamma=gamma, n_lines=n_lines,
+                            method=method)  # fmt: skip
+            measured_release = release
+            release = refine_release(fit, release, measured_release, damping=max(0.0, damping),
+                                     shift=shift, duration=duration, gamma=gamma,
+                                     auto_rotation=rotate == "auto", n_lines=n_lines,
+                                     method=method)  # fmt: skip
+            fit = fit_kappa(ratio, release, max(0.0, damping), shift, duration,
+                            start=fit.kappa, slope=fit.slope, model=model, gamma=gamma,
+                            n_lines=n_lines, method=method)  # fmt: skip
+        except ValueError as exc:
+            kappa_note = f"no kappa: {exc}"
+        else:
+            kappa = fit.kappa
+            if window_rows:
+                from .lab_kappa import window_scatter
+
+                against = window_scatter(fit, window_rows, release=release,
+                                         damping=max(0.0, damping), shift=shift,
+                                         duration=duration, gamma=gamma, n_lines=n_lines,
+                                         method=method)  # fmt: skip
+                errors.update(against)
+                if "period" in against:
+                    errors["period_s"] = against["period"] / omega_y
+                error_method += "; each window against the same window of the fitted model"
+            budget, kappa_error, period_sd = kappa_budget(
+                fit, release=release, release_error=release_err, damping=max(0.0, damping),
+                damping_error=damping_err, shift=shift, duration=duration, dt=dt, model=model,
+                gamma=gamma, gamma_range=gamma_range, noise=(noise_m["x"] / length,
+                noise_m["y"] / length), window_error=errors.get("kappa"), n_lines=n_lines,
+                method=method,
+            )  # fmt: skip
+            if "period" not in errors and math.isfinite(period_sd):
+                errors["period"] = period_sd
+                errors["period_s"] = period_sd / omega_y
+            errors["kappa"] = kappa_error
+            kappa_method = (
+                f"direct simulation of the {fit.model} model (released from rest at the "
+                f"measured release, with the measured damping, over the filmed frames), "
+                f"analysed like the record; {fit.evaluations} simulations, fit converged to "
+                f"{fit.step:.1g}"
+            )
+            kappa_note = "fitted by simulating the record's own model"
+    elif ratio is not None:
+        kappa = kappa_sf  # windows=0: the quick estimate, no fit and no error bar
+        kappa_method = "slow flow at the rms amplitude (windows=0: no fit, no error bar)"
+    lines_meta = {
+        k: num.meta[k] for k in ("lines_x", "lines_y", "h_x", "h_y", "h_x_side", "h_y_side")
+        if k in num.meta
+    }  # fmt: skip
+    return MeasuredModulation(
+        **values,
+        source="experiment",
+        meta=lines_meta,
+        kappa=kappa,
+        kappa_error=kappa_error,
+        kappa_budget=budget,
+        kappa_method=kappa_method,
+        kappa_note=kappa_note,
+        kappa_slowflow=kappa_sf,
+        period_s=None if num.period is None else num.period / omega_y,
+        n_periods=None if num.period is None else duration / num.period,
+        errors=errors,
+        error_method=error_method,
+        length=length,
+        g=g,
+        omega_y=omega_y,
+        scale=scale,
+        rotate=rotate,
+        rotation=float(rotation),
+        rotation_error=rotation_error if rotate == "auto" else None,
+        rotation_method=rotation_method,
+        offset_m=offset,
+        sampling=note["sampling"],
+        resampled=note["resampled"],
+        max_gap_s=note.get("max_gap_s"),
+        n_input=len(t),
+        n_samples=len(tau),
+        max_step_s=max_step,
+        dt=dt,
+        dt_s=float(dt_s),
+        duration=duration,
+        duration_s=duration / omega_y,
+        t_release=t_release,
+        since_release_s=shift / omega_y,
+        phase_reference="release" if t_release is not None else "first frame",
+        frequencies_hz={
             k: (None if values[k] is None else values[k] * omega_y / (2 * math.pi))
             for k in ("sigma_x", "sigma_x_side", "sigma_y", "sigma_y_side", "delta_sigma")
         },
-        "damping": damping,
-        "damping_error": damping_err,
-        "damping_per_s": damping * omega_y,
-        "decay_time_s": (1 / (damping * omega_y)) if damping > 0 else math.inf,
-        "quality_factor": (1 / (2 * damping)) if damping > 0 else math.inf,
-        "amplitude_factor_mid": math.exp(-damping * t_mid),
-        "amplitude_factor_rms": rms,
-        "release": release,
-        "model": model,
-        "gamma": gamma,
-        "kappa": kappa,
-        "kappa_note": kappa_note,
-        "noise_m": {c: floor[c] * math.sqrt(len(tau) / 6) * length for c in ("x", "y")},
-        "insignificant": dropped_lines,
-        "method": method,
-    }
-    for k in ("lines_x", "lines_y", "h_x", "h_y", "h_x_side", "h_y_side"):
-        if k in num.meta:
-            meta[k] = num.meta[k]
-    errors, error_method = _window_errors(
-        tau, xc, yc, rotate, rotation, windows, n_lines, method, model, gamma, shift, release,
-        num, omega_y, damping, damping_err, kappa, rms,
-    )  # fmt: skip
-    meta["errors"] = errors
-    meta["error_method"] = error_method
-    meta["kappa_error"] = errors.get("kappa")
-    meta["rotation_error"] = errors.get("rotation")
-    return Modulation(**values, source="experiment", meta=meta)
+        damping=damping,
+        damping_error=damping_err,
+        damping_per_s=damping * omega_y,
+        decay_time_s=(1 / (damping * omega_y)) if damping > 0 else math.inf,
+        quality_factor=(1 / (2 * damping)) if damping > 0 else math.inf,
+        amplitude_factor_mid=math.exp(-damping * t_mid),
+        amplitude_factor_rms=rms,
+        release=release,
+        release_error=release_err,
+        model=model,
+        gamma=gamma,
+        gamma_range=None if gamma is None else gamma_range,
+        noise_m=noise_m,
+        insignificant=dropped_lines,
+        method=method,
+        flags=tuple(flags),
+    )
 
 
 def record(t, x, y, measurement: Modulation) -> Trajectory:
