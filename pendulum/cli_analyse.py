@@ -20,6 +20,10 @@ examples:
   python -m pendulum analyse pendulum/data/synthetic_tracker.txt --length 1
   python -m pendulum analyse run2.txt --length 0.82 --rotate 3.5 --plot run2.png
   python -m pendulum analyse two_tracks.txt --length 1 --track "mass B" --scale 0.0005
+  python -m pendulum analyse flat.txt --length 1 --gamma none --json result.json
+
+The first lines say the result in plain words; the expert tables follow. --json FILE
+writes every number with its error and unit (--json - prints the JSON alone).
 
 The tilt (--rotate) is estimated from the data by default ("auto"); pass an angle in
 degrees to impose one: the data are turned counter-clockwise by it onto the rod's axes.
@@ -38,6 +42,30 @@ def _rotate(text: str):
     if not math.isfinite(v) or abs(v) > 360:
         raise argparse.ArgumentTypeError(f"--rotate must be within ±360 degrees; got {text!r}")
     return math.radians(v)
+
+
+class _NotGiven:
+    def __repr__(self) -> str:
+        return "not given"
+
+
+#: The default of --gamma: not measured (0.1, with GAMMA_RANGE in the error bar).
+GAMMA_NOT_GIVEN = _NotGiven()
+
+
+def _gamma(text: str):
+    if text.strip().lower() in ("none", "no", "0-d", "2d", "2-d"):
+        return None
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"--gamma must be a number >= 0 (the rod-to-bob mass ratio) or 'none' for an "
+            f"apparatus without a rod; got {text!r}"
+        ) from None
+    if not math.isfinite(v) or v < 0:
+        raise argparse.ArgumentTypeError(f"--gamma must be a number >= 0 or 'none'; got {text!r}")
+    return v
 
 
 def add_parser(sub, parent) -> argparse.ArgumentParser:
@@ -73,10 +101,13 @@ def add_parser(sub, parent) -> argparse.ArgumentParser:
                    help="release time on the file's clock (default: the first frame)")  # fmt: skip
     p.add_argument("--model", choices=("sphere", "reduced"), default="sphere",
                    help="slow flow correcting kappa for amplitude (default sphere)")  # fmt: skip
-    p.add_argument("--gamma", type=_float("--gamma"), default=0.1,
-                   help="rod-to-bob mass ratio, rod kappa relation (default 0.1)")  # fmt: skip
+    p.add_argument("--gamma", type=_gamma, default=GAMMA_NOT_GIVEN,
+                   help="rod-to-bob mass ratio if you weighed them, or 'none' for no rod "
+                   "(default: 0.1, with 0 to 0.3 counted in the error bar)")  # fmt: skip
     p.add_argument("--no-exact", action="store_true",
                    help="skip the exact-model simulation in the comparison")  # fmt: skip
+    p.add_argument("--json", metavar="FILE", default=None,
+                   help="write every number with its error and unit as JSON ('-': print it)")  # fmt: skip
     p.add_argument("--plot", metavar="PNG", default=None,
                    help="save a figure: record, spectrum with the lines, envelope")  # fmt: skip
     p.set_defaults(run=run)
@@ -93,13 +124,13 @@ def _check(args) -> None:
     check_positive("--scale", args.scale)
     if args.fps is not None:
         check_positive("--fps", args.fps)
-    if args.gamma < 0:
-        raise ValueError(f"--gamma must be >= 0; got {args.gamma:g}")
     cols = tuple(c.strip() for c in args.columns.split(","))
     if len(cols) != 3 or not all(cols):
         raise ValueError(f"--columns must name three columns, e.g. t,x,y; got {args.columns!r}")
     if not os.path.exists(args.file):
         raise ValueError(f"{args.file}: no such file")
+    if args.json is not None and args.json != "-":
+        _writable("--json", args.json)
     if args.plot is not None:
         _writable("--plot", args.plot)
         if not args.plot.lower().endswith((".png", ".pdf", ".svg")):
@@ -108,28 +139,64 @@ def _check(args) -> None:
 
 def run(args) -> int:
     """The ``analyse`` command; errors propagate to :mod:`pendulum.cli` (exit 2)."""
+    import json
+
     from . import lab, lab_report
     from .experiment import analyse
+    from .lab_kappa import GAMMA_RANGE
+    from .simulation import DEFAULT_GAMMA
     from .tracker import load_csv
 
     _check(args)
     cols = tuple(c.strip() for c in args.columns.split(","))
+    gamma, gamma_range = args.gamma, None
+    if gamma is GAMMA_NOT_GIVEN:
+        gamma, gamma_range = DEFAULT_GAMMA, GAMMA_RANGE
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         track = load_csv(args.file, columns=cols, track=args.track, fps=args.fps)
         mod = analyse(
             track.t, track.x, track.y, length=args.length, g=args.g, scale=args.scale,
-            rotate=args.rotate, t_release=args.t_release, model=args.model, gamma=args.gamma,
+            rotate=args.rotate, t_release=args.t_release, model=args.model, gamma=gamma,
+            gamma_range=gamma_range,
         )  # fmt: skip
+        comparison = None
+        if mod.kappa is not None:
+            comparison = lab.compare(mod, exact=not args.no_exact)
+    notes = [str(w.message).splitlines()[0] for w in caught]
+    if args.json is not None:
+        data = mod.to_json()
+        data["file"] = args.file
+        data["notes"] = notes
+        if comparison is not None:
+            data["comparison"] = [
+                {"source": r.source, "label": r.label, "period_s": r.period_s,
+                 "relative": r.relative, "n_sigma": r.n_sigma, "note": r.note}
+                for r in comparison.rows
+            ]  # fmt: skip
+        text = json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False)
+        if args.json == "-":
+            print(text)
+            return 0
+        with open(args.json, "w", encoding="utf-8") as fh:
+            fh.write(text + "\n")
     print(f"pendulum analyse: {args.file} ({len(track.t)} frames)")
+    print()
+    print(lab_report.summary(mod, comparison))
+    print()
     print(lab_report.report(mod))
-    for w in caught:
-        print(f"note: {str(w.message).splitlines()[0]}")
-    if mod.meta.get("kappa") is not None:
+    if mod.kappa_budget:
         print()
-        print(lab_report.comparison(lab.compare(mod, exact=not args.no_exact)))
+        print(lab_report.budget_parts(mod))
+    for note in notes:
+        print(f"note: {note}")
+    if comparison is not None:
+        print()
+        print(lab_report.comparison(comparison))
     else:
-        print(f"note: no comparison: {mod.meta.get('kappa_note')}")
+        print(f"note: no comparison: {mod.kappa_note}")
+    if args.json not in (None, "-"):
+        print(f"wrote {args.json}")
     if args.plot:
         _plot(track, mod, args.plot)
         print(f"wrote {args.plot}")

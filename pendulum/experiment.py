@@ -29,12 +29,13 @@ Damping
 -------
 A real pendulum decays; :func:`pendulum.simulate` models that as viscous
 damping, amplitude ``∝ exp(-damping t)``. :func:`analyse` estimates that rate
-(``meta["damping"]``). NAFF on the raw decaying signal still finds the lines:
+(``damping``). NAFF on the raw decaying signal still finds the lines:
 the record then measures the modulation *at the amplitude it has in the middle
 of the record*, about ``exp(-damping t_mid)`` times the release amplitude
-(``meta["amplitude_factor_mid"]``). Compare with a theory evaluated at the
+(``amplitude_factor_mid``). Compare with a theory evaluated at the
 release point scaled by that factor (``tests/test_experiment.py`` checks this
-against undamped simulations).
+against undamped simulations). κ does not rely on that approximation: it is
+fitted by simulating the decaying record itself (:mod:`pendulum.lab_kappa`).
 """
 
 from __future__ import annotations
@@ -150,6 +151,65 @@ def _check_inputs(t, x, y, length, g, scale, rotate, t_release, min_periods):
     if min_periods < 1:
         raise ValueError(f"min_periods must satisfy min_periods >= 1; got {min_periods!r}")
     return t, x, y, length, g, scale, rotate, t_release, min_periods
+
+
+#: The swing frequency seen in the data may differ from ``sqrt(g/l)`` by at most
+#: this fraction before :func:`analyse` refuses the length.
+LENGTH_TOLERANCE = 0.2
+#: The same, for a flag in the result (not a refusal).
+LENGTH_FLAG = 0.03
+#: Largest swing amplitude, in units of ``l``, that :func:`analyse` accepts.
+MAX_AMPLITUDE = 0.5
+#: Longest even grid :func:`analyse` resamples onto; longer records are decimated.
+MAX_SAMPLES = 200_000
+
+
+def _swing_frequency(t: np.ndarray, x: np.ndarray, y: np.ndarray) -> float | None:
+    """The strongest frequency of the swing (rad/s), from a quick spectrum of the data."""
+    n = min(len(t), 1 << 16)
+    grid = np.linspace(t[0], t[-1], n)
+    found = []
+    for v in (x, y):
+        u = np.interp(grid, t, v)
+        u = (u - u.mean()) * np.hanning(n)
+        amp = np.abs(np.fft.rfft(u))
+        amp[0] = 0.0
+        k = int(np.argmax(amp))
+        if amp[k] > 0:
+            found.append(2 * math.pi * k / (grid[-1] - grid[0]))
+    # the higher of the two main lines is σ_y ≈ ω_y (the rod lowers σ_x)
+    return max(found) if found else None
+
+
+def _check_units(t, x, y, length, g, scale):
+    """Refuse a length or a scale that the data contradict; return a flag or None."""
+    xs, ys = x * scale, y * scale
+    amplitude = max(float(np.percentile(np.abs(v - np.median(v)), 99.5)) for v in (xs, ys))
+    if amplitude > MAX_AMPLITUDE * length:
+        raise ValueError(
+            f"the bob swings by {amplitude:.4g} m on a {length:g} m pendulum (more than "
+            f"{MAX_AMPLITUDE:g} of its length): are x and y in pixels or centimetres? Pass the "
+            "metres per unit as --scale on the command line (scale= in Python), and the length "
+            "in metres (--length)"
+        )
+    omega = _swing_frequency(t, x, y)
+    if omega is None:
+        return None
+    expected = math.sqrt(g / length)
+    seen_length = g / (omega * omega)
+    if abs(omega / expected - 1) > LENGTH_TOLERANCE:
+        raise ValueError(
+            f"the bob swings every {2 * math.pi / omega:.4g} s, which means a pendulum about "
+            f"{seen_length:.3g} m long; the length given is {length:g} m (a swing of "
+            f"{2 * math.pi / expected:.4g} s). Is the length in metres? Pass it as --length on "
+            "the command line (length= in Python), from the suspension to the bob's centre"
+        )
+    if abs(omega / expected - 1) > LENGTH_FLAG:
+        return (
+            f"the swings suggest a length of {seen_length:.3g} m, not {length:g} m: check "
+            "--length (κ depends on it only weakly, T in seconds not at all)"
+        )
+    return None
 
 
 def _uniform(t: np.ndarray, x: np.ndarray, y: np.ndarray, omega_y: float):
@@ -700,7 +760,17 @@ def analyse(
     gamma_range: tuple[float, float] | None = GAMMA_RANGE,
     windows: int = 4,
 ) -> MeasuredModulation:
-    """Measure the modulation of a tracked pendulum, in the paper's units.
+    """Measure a filmed pendulum: its coupling κ and modulation period, with honest errors.
+
+    In plain words: give the times and positions of the bob (from Tracker)
+    and the pendulum's length. The analysis finds how fast the swing turns
+    between the two directions (the modulation period T, in seconds), how
+    fast it dies away (the damping), and the coupling κ of the rod: it
+    simulates your own pendulum — released where yours was, decaying as yours
+    does, on a sphere, with the rod — and adjusts κ until the simulation's
+    lines match the film's. Every number comes with an error bar that counts
+    the tracking noise, the film's length, the release and decay estimates
+    and what is not known about the rod (see ``kappa_budget``).
 
     Parameters
     ----------
@@ -728,13 +798,13 @@ def analyse(
         axes: ``x' = x cos(rotate) − y sin(rotate)``,
         ``y' = x sin(rotate) + y cos(rotate)``. If the camera's axes are turned
         by ``θ`` counter-clockwise from the rod's, pass ``rotate=θ``. This is
-        the one sign convention of ``meta["rotation"]``. ``"auto"`` (the
+        the one sign convention of the result's ``rotation``. ``"auto"`` (the
         default) estimates the angle from the data: the σ_x line oscillates
         along the rod's x axis only and the σ_y line along y only, so the
         directions in which the two main lines swing give the rod's axes (see
         :func:`estimate_rotation`); the lower-frequency line is x. With one
         line only (a swing along an axis) the angle cannot be told from the
-        data: then 0 is used and ``meta["rotation_method"]`` says so.
+        data: then 0 is used and ``rotation_method`` says so.
     t_release : float, optional
         Time of release from rest on the clock of ``t`` (``<= t[0]``). The
         sign of ζ refers to the relative phase of the lines at this time,
@@ -755,40 +825,32 @@ def analyse(
         ``"sphere"`` (a real bob on a string, the default) or ``"reduced"``
         (the paper's paraboloid).
     gamma : float or None
-        Rod-to-bob mass ratio used to turn the linear detuning into κ with the
-        3-D rod's relation (the ``rod`` and ``exact`` models), ``>= 0``;
-        ``None`` uses the 2-D models' ``ω_x² = 1 − κ`` instead. It moves κ by
-        a relative ``O(κ)``; γ itself enters only at ``O(γκ²)``.
+        Rod-to-bob mass ratio, ``>= 0``: the record's model is then the 3-D
+        rod on the surface (``exact`` on the sphere, ``rod`` on the
+        paraboloid). ``None`` says there is no rod (a 2-D apparatus): the
+        2-D ``sphere`` or ``reduced`` model, ``ω_x² = 1 − κ``. γ moves κ by a
+        relative ``O(γκ)`` only.
+    gamma_range : (float, float) or None
+        The range of γ whose spread of κ enters the error budget when γ is
+        not known (default :data:`pendulum.lab_kappa.GAMMA_RANGE`); pass
+        ``None`` when γ was measured (weighed).
     windows : int
-        Number of overlapping sub-windows of the record whose scatter gives
-        the error bars (``>= 2``, or 0 to skip the error estimate).
+        Number of overlapping sub-windows of the record whose scatter, against
+        the fitted model, gives the statistical errors (``>= 2``), or 0 for a
+        quick look: no fit by simulation and no error bars (κ from the slow
+        flow at the rms amplitude).
 
     Returns
     -------
-    Modulation
-        ``source="experiment"``, fields dimensionless exactly as in
-        :func:`pendulum.modulation`. ``meta`` holds, among others:
-        ``omega_y`` (rad/s), ``period_s``, ``frequencies_hz`` (each σ in Hz),
-        ``offset_m`` (the mean position removed, camera axes), ``sampling``
-        and ``resampled``, ``dt`` and ``dt_s``, ``duration`` and
-        ``duration_s``, ``n_periods`` (record length over ``T``),
-        ``damping`` (dimensionless, as in :func:`pendulum.simulate`) with
-        ``damping_error``, ``damping_per_s``, ``decay_time_s`` (amplitude
-        ``1/e`` time), ``quality_factor`` (``1/(2 damping)``),
-        ``amplitude_factor_mid`` (see the module's *Damping*), ``noise_m``
-        (the tracking noise of x and y estimated from the spectrum, m),
-        ``insignificant`` (components or side lines dropped as noise), the
-        line tables ``lines_x``, ``lines_y``; and the lab's results:
-        ``kappa`` with ``kappa_error`` (see ``model``, ``gamma``),
-        ``rotation`` (rad, the convention of ``rotate``) with
-        ``rotation_error`` and ``rotation_method``, ``release`` (the release
-        amplitudes ``(x0, y0)`` in units of ``l``, from the first swings of the
-        record, see :func:`release_amplitudes`), ``amplitude_factor_rms``
-        (the rms decay factor over the record, which scales the release to
-        the amplitudes the record measures), ``errors`` (a dict of one
-        standard error per field: ``sigma_x``, ``sigma_y``, ``delta_sigma``,
-        ``period``, ``period_s``, ``damping``, ``kappa``, ``rotation``...)
-        with ``error_method``.
+    MeasuredModulation
+        A :class:`~pendulum.records.Modulation` (``source="experiment"``,
+        fields dimensionless exactly as in :func:`pendulum.modulation`) with
+        the lab's results as named fields: ``kappa`` ± ``kappa_error`` and its
+        ``kappa_budget``, ``period_s``, ``n_periods``, ``damping``,
+        ``quality_factor``, ``rotation`` ± ``rotation_error``, ``release`` ±
+        ``release_error``, ``errors`` (one standard error per quantity) and the
+        record's settings; see :class:`~pendulum.lab_result.MeasuredModulation`.
+        ``meta`` holds the spectral line tables only.
 
     Raises
     ------
@@ -802,7 +864,7 @@ def analyse(
     :data:`UNIFORM_TOLERANCE` of a frame interval of an even grid are taken
     as even (printed times are rounded); otherwise both coordinates are
     interpolated by cubic splines onto an even grid at the median step, and
-    ``meta["sampling"]`` says so; gaps over a quarter swing are refused;
+    ``sampling`` says so; gaps over a quarter swing are refused;
     (3) ``x, y`` times ``scale``, minus their means, rotated by ``rotate``;
     (4) dimensionless: ``t ω_y``, ``x/l``, ``y/l``; (5) the damping rate from
     the running mean of ``x² + y²`` over :data:`_DAMPING_WINDOW_SWINGS`
@@ -824,7 +886,7 @@ def analyse(
     >>> from pendulum.experiment import analyse, synthetic_measurement
     >>> m = synthetic_measurement(0.05, 0.05, 0.1, length=1.0, duration_s=300, seed=1)
     >>> mod = analyse(m.t, m.x, m.y, length=1.0)
-    >>> round(mod.meta["period_s"])
+    >>> round(mod.period_s)
     43
     """
     t, x, y, length, g, scale, rotate, t_release, min_periods = _check_inputs(
@@ -835,6 +897,7 @@ def analyse(
     if isinstance(n_lines, bool) or not isinstance(n_lines, (int, np.integer)) or n_lines < 2:
         raise ValueError(f"n_lines must be an integer >= 2; got {n_lines!r}")
     n_lines = int(n_lines)
+    length_flag = _check_units(t, x, y, length, g, scale)
     omega_y = math.sqrt(g / length)
     swing_s = 2 * math.pi / omega_y
 
@@ -918,7 +981,7 @@ def analyse(
         tau, xc, yc, rotate, rotation, windows, n_lines, method, model, gamma, shift, release,
         num, omega_y, damping, damping_err, kappa_sf, rms, windows_out=(window_rows := []),
     )  # fmt: skip
-    flags = []
+    flags = [] if length_flag is None else [length_flag]
     if error_method.startswith("none: record too short"):
         flags.append(
             "the record is too short for sub-windows: the statistical error comes from a "
@@ -1050,27 +1113,27 @@ def analyse(
     )
 
 
-def record(t, x, y, measurement: Modulation) -> Trajectory:
+def record(t, x, y, measurement: MeasuredModulation) -> Trajectory:
     """The measured record as :func:`analyse` saw it, as a :class:`Trajectory`.
 
     The same steps as :func:`analyse` with the measurement's settings (its
-    ``meta``: length, g, scale, the rotation it used): even sampling, offset
+    fields: length, g, scale, the rotation it used): even sampling, offset
     removed, turned onto the rod's axes, dimensionless. Velocities are
     central differences; ``kappa`` is the fitted κ and ``x0, y0`` the estimated
     release amplitudes. For figures (:func:`pendulum.plots.time_series`,
     :func:`pendulum.plots.spectrum`) and for :func:`amplitude_envelope`.
     """
-    m = measurement.meta
+    m = measurement
     t, x, y = _array("t", t), _array("x", x), _array("y", y)
-    omega_y = m["omega_y"]
+    omega_y = m.omega_y
     grid, xs, ys, _, _ = _uniform(t, x, y, omega_y)
-    xs, ys = xs * m["scale"] - m["offset_m"][0], ys * m["scale"] - m["offset_m"][1]
-    xd, yd = _turn(xs / m["length"], ys / m["length"], m["rotation"])
+    xs, ys = xs * m.scale - m.offset_m[0], ys * m.scale - m.offset_m[1]
+    xd, yd = _turn(xs / m.length, ys / m.length, m.rotation)
     tau = (grid - grid[0]) * omega_y
     return Trajectory(
         t=tau, x=xd, y=yd, vx=np.gradient(xd, tau), vy=np.gradient(yd, tau), X=None, vX=None,
-        model="measured", kappa=float(m.get("kappa") or 0.0), gamma=0.0,
-        x0=float(m["release"][0]), y0=float(m["release"][1]), vx0=0.0, vy0=0.0,
+        model="measured", kappa=float(m.kappa or 0.0), gamma=0.0,
+        x0=float(m.release[0]), y0=float(m.release[1]), vx0=0.0, vy0=0.0,
         backend="experiment", tol=0.0,
     )  # fmt: skip
 

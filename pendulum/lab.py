@@ -28,7 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from .records import Modulation
+from .lab_result import MeasuredModulation
 from .simulation import DEFAULT_GAMMA, simulate, simulate_many
 
 __all__ = [
@@ -117,13 +117,13 @@ def _row(source, label, T, measured, omega_y, err, note=""):
     return ComparisonRow(source, label, float(T), float(T / omega_y), rel, n_sigma, note)
 
 
-def compare(measurement: Modulation, *, theories=("multiscale", "slowflow", "slowflow-sphere"),
+def compare(measurement: MeasuredModulation, *, theories=("multiscale", "slowflow", "slowflow-sphere"),
             exact: bool = True) -> Comparison:  # fmt: skip
     """The measured modulation period against the theories and the ``exact`` model.
 
     Every prediction is made at the measurement's fitted κ. The theories take
     the release amplitudes times the rms decay factor of the record
-    (``meta["release"]`` × ``meta["amplitude_factor_rms"]``: a decaying record
+    (``release`` × ``amplitude_factor_rms``: a decaying record
     measures the frequency shifts at its rms amplitude). The ``exact`` row is
     a simulation of the 3-D rod on the sphere at the fitted κ, the
     measurement's ``gamma`` (or the default γ), the release amplitudes and
@@ -133,9 +133,8 @@ def compare(measurement: Modulation, *, theories=("multiscale", "slowflow", "slo
 
     Parameters
     ----------
-    measurement : Modulation
-        The result of :func:`pendulum.experiment.analyse` (``source="experiment"``
-        with ``meta["kappa"]``).
+    measurement : MeasuredModulation
+        The result of :func:`pendulum.experiment.analyse`, with a κ.
     theories : sequence of str
         Theory registry names (keyword-only).
     exact : bool
@@ -151,24 +150,19 @@ def compare(measurement: Modulation, *, theories=("multiscale", "slowflow", "slo
     ValueError
         If ``measurement`` is not a measured record with a κ and a period.
     """
-    if not isinstance(measurement, Modulation) or measurement.source != "experiment":
-        raise ValueError(
-            "measurement must be the Modulation that pendulum.experiment.analyse returns; "
-            f"got {type(measurement).__name__} with source "
-            f"{getattr(measurement, 'source', None)!r}"
-        )
-    m = measurement.meta
-    if m.get("kappa") is None or measurement.period is None:
+    _check_measurement(measurement)
+    m = measurement
+    if m.kappa is None or measurement.period is None:
         raise ValueError(
             "measurement has no fitted kappa or no modulation period "
-            f"({m.get('kappa_note', 'no modulation')}); nothing to compare"
+            f"({m.kappa_note or 'no modulation'}); nothing to compare"
         )
-    kappa, omega_y = float(m["kappa"]), float(m["omega_y"])
-    release = tuple(float(v) for v in m["release"])
-    rms = float(m.get("amplitude_factor_rms", 1.0))
+    kappa, omega_y = float(m.kappa), float(m.omega_y)
+    release = tuple(float(v) for v in m.release)
+    rms = float(m.amplitude_factor_rms)
     a, b = release[0] * rms, release[1] * rms
     T = float(measurement.period)
-    err = m.get("errors", {}).get("period")
+    err = m.errors.get("period")
     rows = [
         ComparisonRow("experiment", _label("experiment"), T, T / omega_y, 0.0, 0.0,
                       "" if err else "no error bar (record too short for sub-windows)")
@@ -187,8 +181,17 @@ def compare(measurement: Modulation, *, theories=("multiscale", "slowflow", "slo
         rows.append(_row("exact", _label("exact"), Te, T, omega_y, err, note))
     return Comparison(
         rows=tuple(rows), kappa=kappa, release=release, amplitudes=(a, b), period_error=err,
-        meta={"gamma": m.get("gamma"), "model": m.get("model"), "omega_y": omega_y},
+        meta={"gamma": m.gamma, "model": m.model, "omega_y": omega_y},
     )  # fmt: skip
+
+
+def _check_measurement(measurement) -> None:
+    if not isinstance(measurement, MeasuredModulation):
+        raise ValueError(
+            "measurement must be the MeasuredModulation that pendulum.experiment.analyse "
+            f"returns; got {type(measurement).__name__} with source "
+            f"{getattr(measurement, 'source', None)!r}"
+        )
 
 
 def _label(source: str) -> str:
@@ -197,30 +200,30 @@ def _label(source: str) -> str:
     return SOURCE_LABELS.get(source, source)
 
 
-def _exact_period(measurement: Modulation) -> tuple[float | None, str]:
+def _exact_period(measurement: MeasuredModulation) -> tuple[float | None, str]:
     """T of the ``exact`` model filmed and analysed like the measurement."""
     import warnings
 
     from .experiment import analyse, synthetic_measurement
 
-    m = measurement.meta
-    gamma = m.get("gamma")
+    m = measurement
+    gamma = m.gamma
     gamma = DEFAULT_GAMMA if gamma is None or gamma == 0 else float(gamma)
-    start_s = float(m.get("since_release_s") or 0.0)  # release to the first frame
-    fps = 1.0 / float(m["dt_s"])
+    start_s = float(m.since_release_s or 0.0)  # release to the first frame
+    fps = 1.0 / float(m.dt_s)
     try:
         sim = synthetic_measurement(
-            m["kappa"], m["release"][0], m["release"][1], length=m["length"],
-            duration_s=m["duration_s"], fps=fps, noise=0.0, damping=max(0.0, m["damping"]),
-            g=m["g"], pixel=0.0, start_s=start_s, model="exact", gamma=gamma,
+            m.kappa, m.release[0], m.release[1], length=m.length, duration_s=m.duration_s,
+            fps=fps, noise=0.0, damping=max(0.0, m.damping), g=m.g, pixel=0.0,
+            start_s=start_s, model="exact", gamma=gamma,
         )  # fmt: skip
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            mod = analyse(sim.t, sim.x, sim.y, length=m["length"], g=m["g"], rotate=0.0,
+            mod = analyse(sim.t, sim.x, sim.y, length=m.length, g=m.g, rotate=0.0,
                           windows=0, min_periods=1)  # fmt: skip
     except (ValueError, ArithmeticError, RuntimeError) as exc:
         return None, f"simulation failed: {exc}"
-    return mod.period, f"gamma = {gamma:g}, damping = {m['damping']:.3g}, same frames"
+    return mod.period, f"gamma = {gamma:g}, damping = {m.damping:.3g}, same frames"
 
 
 # ============================================================ error budget

@@ -55,7 +55,7 @@ GAMMA_RANGE = (0.0, 0.3)
 #: Realisations of the parametric bootstrap (the tracking-noise part).
 BOOTSTRAP = 6
 #: Relative tolerance on κ of the secant iteration of :func:`fit_kappa`.
-FIT_RTOL = 1e-5
+FIT_RTOL = 1e-4
 #: Samples per unit time (``1/ω_y``) of the simulations of the fit: NAFF's
 #: frequencies of a clean signal do not depend on the sampling once the lines
 #: are resolved.
@@ -211,7 +211,11 @@ def fit_kappa(ratio, release, damping, shift, duration, *, start, model="sphere"
     a = float(start) if start and start > 0 else 2 * ratio
     fa = f(a)
     if slope is not None and math.isfinite(slope) and slope > 0:
-        b = a - fa / slope  # a Newton step with a known slope
+        step = fa / slope  # a Newton step with a known slope
+        if abs(step) <= FIT_RTOL * a:
+            return KappaFit(float(a), float(ratio), float(slope), sim_model, 1,
+                            abs(step))  # fmt: skip
+        b = a - step
     else:
         b = 1.03 * a
     fb = f(b)

@@ -19,13 +19,14 @@ import numpy as np
 from .lab import ErrorMap
 from .labels import COMPONENT_COLORS, SOURCE_LABELS
 from .plots import _ax, _styled, _tidy
-from .records import Modulation, Trajectory
+from .lab_result import MeasuredModulation
+from .records import Trajectory
 
 __all__ = ["envelope", "error_map"]
 
 
 @_styled
-def envelope(record: Trajectory, measurement: Modulation, ax=None):
+def envelope(record: Trajectory, measurement: MeasuredModulation, ax=None):
     """Amplitudes of x and y of a measured record (:func:`pendulum.experiment.record`).
 
     The two amplitudes exchange energy with the modulation period and decay
@@ -35,14 +36,14 @@ def envelope(record: Trajectory, measurement: Modulation, ax=None):
     from .experiment import amplitude_envelope
 
     fig, ax = _ax(ax, figsize=(6.0, 3.2))
-    omega = measurement.meta["omega_y"]
+    omega = measurement.omega_y
     tc, ax_, ay_ = amplitude_envelope(record)
     ts = tc / omega
     ax.plot(ts, ax_, color=COMPONENT_COLORS["x"], label="amplitude of $x$")
     ax.plot(ts, ay_, color=COMPONENT_COLORS["y"], label="amplitude of $y$")
     total = np.sqrt(ax_**2 + ay_**2)
-    d = measurement.meta["damping"]
-    q = measurement.meta["quality_factor"]
+    d = measurement.damping
+    q = measurement.quality_factor
     ax.plot(ts, total[0] * np.exp(-d * (tc - tc[0])), "k--", lw=1,
             label=f"total, fitted decay ($Q$ = {q:.0f})")  # fmt: skip
     ax.plot(ts, total, color="0.5", lw=0.8, label="total amplitude")
