@@ -106,8 +106,12 @@ def add_parser(sub, parent) -> argparse.ArgumentParser:
                    "(default: 0.1, with 0 to 0.3 counted in the error bar)")  # fmt: skip
     p.add_argument("--no-exact", action="store_true",
                    help="skip the exact-model simulation in the comparison")  # fmt: skip
-    p.add_argument("--json", metavar="FILE", default=None,
-                   help="write every number with its error and unit as JSON ('-': print it)")  # fmt: skip
+    p.add_argument(
+        "--json",
+        metavar="FILE",
+        default=None,
+        help="write every number with its error and unit as JSON ('-': print it)",
+    )
     p.add_argument("--plot", metavar="PNG", default=None,
                    help="save a figure: record, spectrum with the lines, envelope")  # fmt: skip
     p.set_defaults(run=run)

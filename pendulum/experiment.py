@@ -47,9 +47,9 @@ from typing import Any
 
 import numpy as np
 
-from .params import check_finite, check_positive
 from .lab_kappa import GAMMA_RANGE
 from .lab_result import MeasuredModulation
+from .params import check_finite, check_positive
 from .records import Modulation, Trajectory
 from .simulation import DEFAULT_GAMMA
 from .spectral import ModulationWarning, modulation
@@ -161,7 +161,7 @@ LENGTH_FLAG = 0.03
 #: Largest swing amplitude, in units of ``l``, that :func:`analyse` accepts.
 MAX_AMPLITUDE = 0.5
 #: Longest even grid :func:`analyse` resamples onto; longer records are decimated.
-MAX_SAMPLES = 200_000
+MAX_SAMPLES = 40_000
 
 
 def _swing_frequency(t: np.ndarray, x: np.ndarray, y: np.ndarray) -> float | None:
@@ -175,15 +175,20 @@ def _swing_frequency(t: np.ndarray, x: np.ndarray, y: np.ndarray) -> float | Non
         amp = np.abs(np.fft.rfft(u))
         amp[0] = 0.0
         k = int(np.argmax(amp))
-        if amp[k] > 0:
-            found.append(2 * math.pi * k / (grid[-1] - grid[0]))
-    # the higher of the two main lines is σ_y ≈ ω_y (the rod lowers σ_x)
-    return max(found) if found else None
+        if amp[k] > 20 * float(np.median(amp)):  # a line, not the noise's largest bin
+            found.append((float(amp[k]), 2 * math.pi * k / (grid[-1] - grid[0])))
+    strong = [f for a, f in found if a >= 0.1 * max(a for a, _ in found)]
+    # the higher of the two main lines is σ_y ≈ ω_y (the rod lowers σ_x); a component
+    # without a swing (a planar swing's other axis) only shows its noise, and is ignored
+    return max(strong) if strong else None
 
 
 def _check_units(t, x, y, length, g, scale):
     """Refuse a length or a scale that the data contradict; return a flag or None."""
     xs, ys = x * scale, y * scale
+    size = max(1.0, float(np.max(np.abs(xs))), float(np.max(np.abs(ys))))
+    if max(float(np.ptp(xs)), float(np.ptp(ys))) <= 1e-9 * size:
+        return None  # constant: refused below, with its own message
     amplitude = max(float(np.percentile(np.abs(v - np.median(v)), 99.5)) for v in (xs, ys))
     if amplitude > MAX_AMPLITUDE * length:
         raise ValueError(
@@ -212,8 +217,35 @@ def _check_units(t, x, y, length, g, scale):
     return None
 
 
+def _decimate(t, x, y, note):
+    """Block means of ``k`` samples, so that at most :data:`MAX_SAMPLES` remain."""
+    k = int(math.ceil(len(t) / MAX_SAMPLES))
+    if k <= 1:
+        return t, x, y, note
+    m = (len(t) // k) * k
+    dt = float(t[1] - t[0])
+
+    def block(v):
+        return v[:m].reshape(-1, k).mean(axis=1)
+
+    grid = t[0] + (k - 1) * dt / 2 + k * dt * np.arange(m // k)
+    note = dict(note)
+    note["sampling"] += (
+        f"; decimated by block means of {k} samples to {m // k} samples at dt = {k * dt:.6g} s"
+    )
+    return grid, block(x), block(y), note
+
+
 def _uniform(t: np.ndarray, x: np.ndarray, y: np.ndarray, omega_y: float):
-    """Return the record on an even grid, and a note on what was done."""
+    """Return the record on an even grid (at most :data:`MAX_SAMPLES` samples), and a note."""
+    grid, xs, ys, dt, note = _even(t, x, y, omega_y)
+    if len(grid) > MAX_SAMPLES:
+        grid, xs, ys, note = _decimate(grid, xs, ys, note)
+        dt = float(grid[1] - grid[0])
+    return grid, xs, ys, dt, note
+
+
+def _even(t: np.ndarray, x: np.ndarray, y: np.ndarray, omega_y: float):
     n = len(t)
     dt_even = (t[-1] - t[0]) / (n - 1)
     deviation = np.max(np.abs(t - (t[0] + dt_even * np.arange(n))))
@@ -236,6 +268,9 @@ def _uniform(t: np.ndarray, x: np.ndarray, y: np.ndarray, omega_y: float):
             f"swing ({MAX_GAP / omega_y:.4g} s): interpolation cannot bridge it. Re-track those "
             "frames, or analyse the parts before and after the gap separately."
         )
+    # The grid is never finer than MAX_SAMPLES over the record (a file of 1e-7 s steps
+    # would otherwise ask for gigabytes); the lines need only dt <= 1/ω_y.
+    dt = max(dt, (t[-1] - t[0]) / (MAX_SAMPLES - 1))
     m = int(math.floor((t[-1] - t[0]) / dt + 1e-9)) + 1
     grid = t[0] + dt * np.arange(m)
     xs, ys = CubicSpline(t, x)(grid), CubicSpline(t, y)(grid)
@@ -897,6 +932,10 @@ def analyse(
     if isinstance(n_lines, bool) or not isinstance(n_lines, (int, np.integer)) or n_lines < 2:
         raise ValueError(f"n_lines must be an integer >= 2; got {n_lines!r}")
     n_lines = int(n_lines)
+    t_release_given = t_release
+    if t_release is not None:  # an absolute clock (t ≈ 1.7e9 s): work from the first frame
+        t_release = t_release - t[0]
+    t = t - t[0]
     length_flag = _check_units(t, x, y, length, g, scale)
     omega_y = math.sqrt(g / length)
     swing_s = 2 * math.pi / omega_y
@@ -957,7 +996,19 @@ def analyse(
     xd, yd = _turn(xc, yc, rotation)
     xs, ys = xd * length, yd * length
 
-    num, values, dropped_lines, floor = _measure(tau, xd, yd, n_lines, method)
+    try:
+        num, values, dropped_lines, floor = _measure(tau, xd, yd, n_lines, method)
+    except (IndexError, ZeroDivisionError, FloatingPointError) as exc:  # e.g. a chirp
+        raise ValueError(
+            f"the record's spectrum has no clear lines ({type(exc).__name__}: {exc}): is it a "
+            "pendulum swinging freely? Check the track (--track, --columns) and the units"
+        ) from None
+    bad = [k for k, v in values.items() if v is not None and not math.isfinite(v)]
+    if bad:
+        raise ValueError(
+            f"the record's spectrum gives non-finite {', '.join(bad)}: no clear lines; check the "
+            "track (--track, --columns) and that the bob swings freely"
+        )
     duration = float(tau[-1])
     if num.period is not None and duration < min_periods * num.period:
         raise ValueError(
@@ -1087,7 +1138,7 @@ def analyse(
         dt_s=float(dt_s),
         duration=duration,
         duration_s=duration / omega_y,
-        t_release=t_release,
+        t_release=t_release_given,
         since_release_s=shift / omega_y,
         phase_reference="release" if t_release is not None else "first frame",
         frequencies_hz={

@@ -117,8 +117,12 @@ def _row(source, label, T, measured, omega_y, err, note=""):
     return ComparisonRow(source, label, float(T), float(T / omega_y), rel, n_sigma, note)
 
 
-def compare(measurement: MeasuredModulation, *, theories=("multiscale", "slowflow", "slowflow-sphere"),
-            exact: bool = True) -> Comparison:  # fmt: skip
+def compare(
+    measurement: MeasuredModulation,
+    *,
+    theories=("multiscale", "slowflow", "slowflow-sphere"),
+    exact: bool = True,
+) -> Comparison:
     """The measured modulation period against the theories and the ``exact`` model.
 
     Every prediction is made at the measurement's fitted κ. The theories take
@@ -346,9 +350,30 @@ def error_budget(points=PAPER_RELEASES, *, gamma: float = DEFAULT_GAMMA) -> Budg
         Rows in the order of ``points``; ``verdict`` says which model a
         measurement should be compared with.
     """
+    from .params import check_finite
     from .theory import get
 
-    pts = [tuple(float(v) for v in p) for p in points]
+    gamma = check_finite("gamma", gamma)
+    if gamma <= 0:
+        raise ValueError(f"gamma (rod-to-bob mass ratio) must satisfy gamma > 0; got {gamma!r}")
+    try:
+        pts = [tuple(float(v) for v in p) for p in points]
+    except (TypeError, ValueError):
+        raise ValueError(f"points must be a sequence of (kappa, x0, y0); got {points!r}") from None
+    if not pts or any(len(p) != 3 for p in pts):
+        raise ValueError(f"points must be a non-empty sequence of (kappa, x0, y0); got {points!r}")
+    for kappa, x0, y0 in pts:
+        if not (math.isfinite(kappa) and 0 < kappa < 1):
+            raise ValueError(
+                f"each point's kappa must satisfy 0 < kappa < 1 (at kappa = 0 there is no "
+                f"modulation to budget); got {kappa!r}"
+            )
+        if not (math.isfinite(x0) and math.isfinite(y0) and x0 > 0 and y0 > 0
+                and x0 * x0 + y0 * y0 < 0.25):  # fmt: skip
+            raise ValueError(
+                f"each point's release must satisfy x0 > 0, y0 > 0 and x0² + y0² < 0.25 (units "
+                f"of l); got ({x0!r}, {y0!r})"
+            )
     numerics = {m: _numerical_periods(pts, m, gamma) for m in ("exact", "sphere", "reduced")}
     rows = []
     for k, (kappa, x0, y0) in enumerate(pts):

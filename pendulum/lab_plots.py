@@ -17,9 +17,9 @@ import math
 import numpy as np
 
 from .lab import ErrorMap
+from .lab_result import MeasuredModulation
 from .labels import COMPONENT_COLORS, SOURCE_LABELS
 from .plots import _ax, _styled, _tidy
-from .lab_result import MeasuredModulation
 from .records import Trajectory
 
 __all__ = ["envelope", "error_map"]

@@ -18,8 +18,8 @@ import math
 
 from . import paper
 from .lab import BUDGET_STEPS, Budget, Comparison
-from .labels import FIELD_SYMBOLS
 from .lab_result import MeasuredModulation
+from .labels import FIELD_SYMBOLS
 from .tables import Table, format_value, table
 
 __all__ = ["report", "summary", "budget_parts", "comparison", "budget", "plus_minus", "ADVICE"]
@@ -194,8 +194,11 @@ def summary(measurement: MeasuredModulation, comparison: Comparison | None = Non
             verdicts.append(f"{r.label} {100 * r.relative:+.1f} % "
                             f"({'agrees' if within else 'outside the error bar'})")  # fmt: skip
         if verdicts:
-            out.append("Theories against your T, at your κ and release: " + "; ".join(verdicts)
-                       + ". The paper's formulas hold for small releases only (chapter 8).")  # fmt: skip
+            out.append(
+                "Theories against your T, at your κ and release: "
+                + "; ".join(verdicts)
+                + ". The paper's formulas hold for small releases only (chapter 8)."
+            )
     for flag in m.flags:
         out.append(f"Note: {flag}.")
     if m.kappa_budget:

@@ -189,11 +189,17 @@ class MeasuredModulation(Modulation):
         quantities = {}
         for name in (*MODULATION_FIELDS, "period_s", "kappa", "damping", "damping_per_s",
                      "quality_factor", "decay_time_s", "rotation"):  # fmt: skip
-            quantities[name] = {"value": clean(getattr(self, name)),
-                                "error": clean(err.get(name)), "unit": UNITS.get(name, "1")}  # fmt: skip
+            quantities[name] = {
+                "value": clean(getattr(self, name)),
+                "error": clean(err.get(name)),
+                "unit": UNITS.get(name, "1"),
+            }
         for i, c in enumerate(("x0", "y0")):
-            quantities[f"release_{c}"] = {"value": clean(self.release[i]),
-                                          "error": clean(self.release_error[i]), "unit": "l"}  # fmt: skip
+            quantities[f"release_{c}"] = {
+                "value": clean(self.release[i]),
+                "error": clean(self.release_error[i]),
+                "unit": "l",
+            }
         settings = {}
         skip = {*MODULATION_FIELDS, *quantities, "meta", "errors", "kappa_error",
                 "kappa_budget", "rotation_error", "release", "release_error", "flags"}  # fmt: skip

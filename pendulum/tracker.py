@@ -21,10 +21,10 @@ names the file.
 from __future__ import annotations
 
 import csv
-import io
 import math
 import os
 import re
+import stat
 import warnings
 from typing import NamedTuple
 
@@ -34,8 +34,10 @@ __all__ = ["Track", "load_csv", "write_tracker", "DELIMITERS"]
 
 #: Delimiters :func:`load_csv` tries, in this order of precedence.
 DELIMITERS = ("\t", ";", ",")
+#: Largest file :func:`load_csv` reads (bytes).
+MAX_FILE_BYTES = 200_000_000
 
-_DATA_ROW = re.compile(r"^[-+0-9.,;\teE \r]*$")
+_DATA_ROW = re.compile(r'^[-+0-9.,;\teE "\r]*$')
 _DECIMAL_COMMA = re.compile(r"^\s*[-+]?\d*,\d+([eE][-+]?\d+)?\s*$")
 
 
@@ -53,11 +55,27 @@ def _read_text(path) -> str:
             f"path must be a file name (str or path-like); got {path!r}. load_csv does not "
             "read from file descriptors or standard input"
         )
-    if os.path.isdir(path):
-        raise ValueError(f"{os.fsdecode(path)} is a directory; pass the exported data file")
-    with open(path, "rb") as fh:
-        raw = fh.read()
     name = os.fsdecode(path)
+    if os.path.isdir(path):
+        raise ValueError(f"{name} is a directory; pass the exported data file")
+    try:
+        info = os.stat(path)
+    except FileNotFoundError:
+        raise
+    except OSError as exc:
+        raise ValueError(f"{name} cannot be read: {exc.strerror}") from None
+    if not stat.S_ISREG(info.st_mode):
+        raise ValueError(
+            f"{name} is not a regular file (a device, a pipe or a socket): save the export "
+            "to a file and pass its name"
+        )
+    if info.st_size > MAX_FILE_BYTES:
+        raise ValueError(
+            f"{name} is {info.st_size / 1e6:.0f} MB, more than {MAX_FILE_BYTES / 1e6:.0f} MB: "
+            "export only the track's t, x, y columns, or a shorter part of the film"
+        )
+    with open(path, "rb") as fh:
+        raw = fh.read(MAX_FILE_BYTES + 1)
     if not raw.strip():
         raise ValueError(f"{name} is empty: export the track's data table from Tracker")
     if b"\x00" in raw[:4096] or sum(b < 9 or 13 < b < 32 for b in raw[:4096]) > 8:
@@ -77,9 +95,43 @@ def _read_text(path) -> str:
         ) from None
 
 
+#: Lines parsed to find the header row before the whole file is.
+_HEAD_LINES = 200
+
+
+def _fast_body(lines, d, idx):
+    """The wanted columns of clean numeric rows, or None if any row is not (then the
+    row-by-row reader takes over, skipping frames without a mark)."""
+    if len(lines) < 2:
+        return None
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            arr = np.loadtxt(lines, delimiter=d, usecols=idx, ndmin=2, dtype=float)
+    except (ValueError, IndexError):
+        return None
+    if arr.shape != (len(lines), 3) or not np.all(np.isfinite(arr)):
+        return None
+    return arr
+
+
+class _field_limit:
+    """Let the csv module read cells as long as the file (it refuses 128 kB by default)."""
+
+    def __init__(self, n: int):
+        self.n = max(n + 1, csv.field_size_limit())
+
+    def __enter__(self):
+        self.old = csv.field_size_limit(self.n)
+
+    def __exit__(self, *exc):
+        csv.field_size_limit(self.old)
+
+
 def _sniff(lines: list[str]) -> str | None:
     """Delimiter from the data rows (the last lines), not from a name line."""
-    data = [ln for ln in lines if _DATA_ROW.match(ln) and any(c.isdigit() for c in ln)][-30:]
+    tail = lines[-200:]  # the data rows are at the end; a long file needs no more
+    data = [ln for ln in tail if _DATA_ROW.match(ln) and any(c.isdigit() for c in ln)][-30:]
     for d in DELIMITERS:
         if data and all(d in ln for ln in data):
             return d
@@ -158,13 +210,20 @@ def load_csv(
         raise ValueError(f"fps must be a positive number (frames per second); got {fps!r}")
     text = _read_text(path)
     name = os.fsdecode(path)
-    lines = text.splitlines()
+    lines = text.splitlines()  # universal newlines: \n, \r\n and old Macs' \r
     d = delimiter if delimiter is not None else _sniff(lines)
-    rows = (
-        list(csv.reader(io.StringIO(text), delimiter=d))
-        if d is not None
-        else [line.split() for line in lines]
-    )
+
+    def parse(part):
+        if d is None:
+            return [line.split() for line in part]
+        try:
+            with _field_limit(len(text)):
+                return list(csv.reader(part, delimiter=d))
+        except csv.Error as exc:
+            raise ValueError(f"{name} is not a readable table: {exc}") from None
+
+    # The header is near the top: parse the first lines, and the rest only if needed.
+    rows = parse(lines[:_HEAD_LINES])
     wanted = [c.lower() for c in columns]
     frame_ok = fps is not None
 
@@ -175,10 +234,14 @@ def load_csv(
         )
 
     header = next((h for h, row in enumerate(rows) if has_columns(row)), None)
+    if header is None and len(lines) > _HEAD_LINES:
+        rows = parse(lines)
+        header = next((h for h, row in enumerate(rows) if has_columns(row)), None)
     if header is None:
         frame = any("frame" in map(_norm, row) for row in rows[:20])
         hint = (
-            "; it has a frame column but no time column: pass fps= (frames per second)"
+            "; it has a frame column but no time column: pass the frame rate, --fps on the "
+            "command line (fps= in Python)"
             if frame and fps is None
             else "; pass the file's column names as columns=(time, x, y)"
         )
@@ -200,10 +263,16 @@ def load_csv(
     ]
     if len(tracks) > 1:
         labels = [s for s, _ in tracks]
+        twice = sorted({s for s in labels if labels.count(s) > 1})
+        if twice and (track is None or track in twice):
+            raise ValueError(
+                f"{name} holds several tracks named {', '.join(map(repr, twice))}: rename them "
+                "in Tracker so that each name is unique, then pass --track (track= in Python)"
+            )
         if track is None:
             raise ValueError(
                 f"{name} holds {len(tracks)} tracks ({', '.join(map(repr, labels))}); pass "
-                "track= one of them"
+                "one of them as --track on the command line (track= in Python)"
             )
         if track not in labels:
             raise ValueError(
@@ -232,10 +301,18 @@ def load_csv(
         it = find("frame")
     idx = [it, find(wanted[1]), find(wanted[2])]
 
-    body = [r for r in rows[header + 1 :] if any(cell.strip() for cell in r)]
+    body_lines = [ln for ln in lines[header + 1 :] if ln.strip()]
+    first = [r for r in parse(body_lines[:200]) if any(cell.strip() for cell in r)]
     decimal_comma = d != "," and any(
-        _DECIMAL_COMMA.match(r[i]) for r in body[:200] for i in idx if i < len(r)
+        _DECIMAL_COMMA.match(r[i]) for r in first for i in idx if i < len(r)
     )
+    arr = None
+    if not decimal_comma and not any('"' in ln for ln in body_lines[:200]):
+        arr = _fast_body(body_lines, d, idx)  # numpy's C parser: millions of rows in seconds
+    if arr is not None:
+        t = arr[:, 0] / fps if use_frame else arr[:, 0]
+        return Track(t, arr[:, 1], arr[:, 2])
+    body = [r for r in parse(body_lines) if any(cell.strip() for cell in r)]
     data, skipped = [], 0
     for row in body:
         try:

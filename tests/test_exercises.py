@@ -320,7 +320,7 @@ def test_stored_tilt_is_the_synthetic_records_truth():
     assert math.isclose(math.degrees(truth["rotate"]), S["synthetic_tilt_deg"], rel_tol=1e-9)
     track = tracker.load_csv(path)
     found = experiment.analyse(track.t, track.x, track.y, length=1.0, windows=0)
-    assert abs(math.degrees(found.meta["rotation"]) - S["synthetic_tilt_deg"]) < 0.1
+    assert abs(math.degrees(found.rotation) - S["synthetic_tilt_deg"]) < 0.1
 
 
 def test_closed_form_references():

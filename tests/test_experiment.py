@@ -65,14 +65,12 @@ def test_analyse_in_seconds_and_metres_recovers_numerical_modulation(traj, refer
     _close(mod, reference)
     # The SI readouts, converted independently through Params.
     p = pendulum.Params(l=L, m=0.2, k=0.2 * G / (KAPPA * L), M_star=0.02, g=G)
-    assert mod.meta["omega_y"] == pytest.approx(p.omega_y, rel=1e-14)
-    assert mod.meta["period_s"] == pytest.approx(p.seconds(reference.period), rel=1e-7)
-    assert mod.meta["frequencies_hz"]["sigma_y"] == pytest.approx(
-        p.hertz(reference.sigma_y), rel=1e-8
-    )
-    assert mod.meta["duration_s"] == pytest.approx(t[-1], rel=1e-12)
-    assert mod.meta["resampled"] is False
-    assert mod.meta["n_periods"] == pytest.approx(T_MAX / reference.period, rel=1e-6)
+    assert mod.omega_y == pytest.approx(p.omega_y, rel=1e-14)
+    assert mod.period_s == pytest.approx(p.seconds(reference.period), rel=1e-7)
+    assert mod.frequencies_hz["sigma_y"] == pytest.approx(p.hertz(reference.sigma_y), rel=1e-8)
+    assert mod.duration_s == pytest.approx(t[-1], rel=1e-12)
+    assert mod.resampled is False
+    assert mod.n_periods == pytest.approx(T_MAX / reference.period, rel=1e-6)
 
 
 def test_same_sampling_gives_the_same_numbers_to_rounding(traj):
@@ -113,7 +111,7 @@ def test_offset_of_the_camera_origin_is_removed(traj, reference):
     t, x, y = _si(traj)
     mod = analyse(t, x + 0.31, y - 0.12, length=L, g=G)
     _close(mod, reference)
-    ox, oy = mod.meta["offset_m"]
+    ox, oy = mod.offset_m
     assert ox == pytest.approx(0.31, abs=2e-3) and oy == pytest.approx(-0.12, abs=2e-3)
 
 
@@ -143,8 +141,8 @@ def test_auto_rotation_finds_the_tilt(traj, reference, theta):
     xc = x * math.cos(theta) + y * math.sin(theta)  # camera turned by theta
     yc = -x * math.sin(theta) + y * math.cos(theta)
     mod = analyse(t, xc, yc, length=L, g=G)
-    assert mod.meta["rotation_method"].startswith("auto")
-    assert mod.meta["rotation"] == pytest.approx(theta, abs=1e-4)
+    assert mod.rotation_method.startswith("auto")
+    assert mod.rotation == pytest.approx(theta, abs=1e-4)
     _close(mod, reference)
 
 
@@ -161,8 +159,8 @@ def test_planar_swing_has_no_modulation_and_is_not_refused():
     mod = analyse(t, x + rng.normal(0, 1e-4, len(x)), y, length=L, g=G, n_lines=np.int64(4))
     ref = pendulum.modulation(planar)
     assert ref.sigma_x is None and ref.period is None
-    assert mod.period is None and mod.delta_sigma is None and mod.meta["n_periods"] is None
-    assert mod.sigma_x is None and mod.meta["insignificant"] == ["x"]
+    assert mod.period is None and mod.delta_sigma is None and mod.n_periods is None
+    assert mod.sigma_x is None and mod.insignificant == ["x"]
     assert mod.sigma_y == pytest.approx(ref.sigma_y, rel=1e-7)
 
 
@@ -178,17 +176,17 @@ def test_uneven_sampling_is_resampled_and_said_so():
     idx = idx[idx < n_fine]
     t, x, y = _si(fine)
     mod = analyse(t[idx], x[idx], y[idx], length=L, g=G)
-    assert mod.meta["resampled"] is True
-    assert "resampled" in mod.meta["sampling"] and "spline" in mod.meta["sampling"]
-    assert mod.meta["n_input"] == len(idx)
+    assert mod.resampled is True
+    assert "resampled" in mod.sampling and "spline" in mod.sampling
+    assert mod.n_input == len(idx)
     _close(mod, ref, freq=1e-6, zeta=1e-3)
 
 
 def test_times_printed_with_few_digits_count_as_even(traj, reference):
     t, x, y = _si(traj)
     mod = analyse(np.round(t, 3), x, y, length=L, g=G)
-    assert mod.meta["resampled"] is False
-    assert "rounding" in mod.meta["sampling"]
+    assert mod.resampled is False
+    assert "rounding" in mod.sampling
     _close(mod, reference, freq=3e-6, zeta=1e-4)  # t rounded to 1 ms: dt to 1.5e-6
 
 
@@ -221,9 +219,9 @@ def test_noise_and_pixels_leave_the_fields_nearly_unchanged():
 def test_tracking_noise_is_estimated():
     m = synthetic_measurement(KAPPA, X0, Y0, L, 320, noise=1e-3, pixel=0, g=G, seed=9)
     mod = analyse(m.t, m.x, m.y, length=L, g=G)
-    assert mod.meta["noise_m"]["x"] == pytest.approx(1e-3, rel=0.15)
-    assert mod.meta["noise_m"]["y"] == pytest.approx(1e-3, rel=0.15)
-    assert mod.meta["insignificant"] == []
+    assert mod.noise_m["x"] == pytest.approx(1e-3, rel=0.15)
+    assert mod.noise_m["y"] == pytest.approx(1e-3, rel=0.15)
+    assert mod.insignificant == []
 
 
 def test_side_lines_lost_in_noise_give_no_zeta():
@@ -255,14 +253,14 @@ def test_side_line_significance_threshold(times_floor, kept):
     mod = analyse(tau, x + rng.normal(0, noise, n), y, length=1.0, g=1.0)
     lines = mod.meta["lines_x"]  # NAFF finds the side line either way (above the noise peaks)
     assert np.min(np.abs(lines.frequency - (2 * sy - sx))) < 1e-3
-    assert mod.meta["noise_m"]["x"] == pytest.approx(noise, rel=0.1)
+    assert mod.noise_m["x"] == pytest.approx(noise, rel=0.1)
     assert mod.period == pytest.approx(math.pi / (sy - sx), rel=1e-3)
     if kept:
         assert mod.sigma_x_side == pytest.approx(2 * sy - sx, abs=1e-3)
         assert mod.zeta_x == pytest.approx(times_floor * floor / 0.05, rel=0.2)
     else:
         assert mod.sigma_x_side is None and mod.zeta_x is None
-        assert mod.meta["insignificant"] == ["sigma_x_side"]
+        assert mod.insignificant == ["sigma_x_side"]
 
 
 def test_pure_noise_is_refused(good):
@@ -278,17 +276,17 @@ def test_damping_rate_is_recovered():
     truth = 3e-4  # amplitude 1/e time of 1/(3e-4 ω_y) ≈ 15 min: a heavy bob
     m = synthetic_measurement(KAPPA, X0, Y0, L, 320, damping=truth, g=G, seed=4)
     mod = analyse(m.t, m.x, m.y, length=L, g=G)
-    assert mod.meta["damping"] == pytest.approx(truth, rel=0.03)
-    assert mod.meta["damping_error"] < 0.05 * truth
-    assert mod.meta["damping_per_s"] == pytest.approx(truth * OMEGA, rel=0.03)
-    assert mod.meta["quality_factor"] == pytest.approx(1 / (2 * truth), rel=0.03)
+    assert mod.damping == pytest.approx(truth, rel=0.03)
+    assert mod.damping_error < 0.05 * truth
+    assert mod.damping_per_s == pytest.approx(truth * OMEGA, rel=0.03)
+    assert mod.quality_factor == pytest.approx(1 / (2 * truth), rel=0.03)
 
 
 def test_undamped_record_reports_no_damping(traj):
     t, x, y = _si(traj)
     mod = analyse(t, x, y, length=L, g=G)
-    assert abs(mod.meta["damping"]) < 1e-5
-    assert mod.meta["amplitude_factor_mid"] == pytest.approx(1, abs=5e-3)
+    assert abs(mod.damping) < 1e-5
+    assert mod.amplitude_factor_mid == pytest.approx(1, abs=5e-3)
 
 
 @pytest.mark.parametrize("damping", [1e-4, 4e-4])
@@ -298,7 +296,7 @@ def test_damped_record_measures_the_modulation_at_its_mid_amplitude(damping):
     damped = pendulum.simulate(KAPPA, X0, Y0, t_max=T_MAX, damping=damping)
     t, x, y = _si(damped)
     mod = analyse(t, x, y, length=L, g=G)
-    f = mod.meta["amplitude_factor_mid"]
+    f = mod.amplitude_factor_mid
     assert f == pytest.approx(math.exp(-damping * T_MAX / 2), rel=0.01)
     mid = pendulum.modulation(pendulum.simulate(KAPPA, f * X0, f * Y0, t_max=T_MAX))
     for k in FREQUENCIES:
@@ -319,7 +317,7 @@ def test_t_release_refers_the_sign_of_zeta_to_the_release(reference):
     assert m.t_release == pytest.approx(-start_s, abs=1 / 30)
     at_release = analyse(m.t, m.x, m.y, length=L, g=G, t_release=m.t_release)
     at_first = analyse(m.t, m.x, m.y, length=L, g=G)
-    assert at_release.meta["phase_reference"] == "release"
+    assert at_release.phase_reference == "release"
     assert np.sign(at_release.zeta_x) == np.sign(reference.zeta_x) == -np.sign(at_first.zeta_x)
     assert np.sign(at_release.zeta_y) == np.sign(reference.zeta_y) == -np.sign(at_first.zeta_y)
     assert abs(at_release.zeta_x) == pytest.approx(abs(at_first.zeta_x), rel=1e-12)

@@ -58,19 +58,19 @@ def _analyse(path):
 
 
 def _check(mod, truth):
-    m = mod.meta
-    assert m["kappa"] == pytest.approx(truth["kappa"], rel=0.05)
-    assert m["period_s"] == pytest.approx(_true_period_s(truth), rel=0.02)
-    assert abs(math.degrees(m["rotation"] - truth["rotate"])) < 0.5
+    m = mod
+    assert m.kappa == pytest.approx(truth["kappa"], rel=0.05)
+    assert m.period_s == pytest.approx(_true_period_s(truth), rel=0.02)
+    assert abs(math.degrees(m.rotation - truth["rotate"])) < 0.5
     # the record's own error bars exist and are small against the tolerances
     for k in ("kappa", "period_s", "rotation", "damping"):
-        assert 0 < m["errors"][k] < math.inf, k
-    assert m["kappa_error"] < 0.05 * truth["kappa"]
+        assert 0 < m.errors[k] < math.inf, k
+    assert m.kappa_error < 0.05 * truth["kappa"]
     # the release point is read off the first swings
-    assert m["release"][0] == pytest.approx(truth["x0"], rel=0.1)
-    assert m["release"][1] == pytest.approx(truth["y0"], rel=0.1)
+    assert m.release[0] == pytest.approx(truth["x0"], rel=0.1)
+    assert m.release[1] == pytest.approx(truth["y0"], rel=0.1)
     # the damping: amplitude exp(-damping t)
-    assert m["damping"] == pytest.approx(truth["damping"], rel=0.1)
+    assert m.damping == pytest.approx(truth["damping"], rel=0.1)
 
 
 def test_committed_dataset_is_labelled_synthetic_and_small():
@@ -93,7 +93,7 @@ def test_recovery_on_regenerated_data(tmp_path):
     )
     mod, truth = _analyse(path)
     assert truth["rotate"] < 0 and truth["dropped"] == 0.05 and truth["seed"] == 99
-    assert mod.meta["resampled"]
+    assert mod.resampled
     _check(mod, truth)
 
 
@@ -102,8 +102,8 @@ def test_the_rod_relation_moves_kappa_by_order_kappa():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)
         tr = load_csv(DATASET)
-    rod = analyse(tr.t, tr.x, tr.y, length=1.0, windows=0).meta["kappa"]
-    flat = analyse(tr.t, tr.x, tr.y, length=1.0, windows=0, gamma=None).meta["kappa"]
+    rod = analyse(tr.t, tr.x, tr.y, length=1.0, windows=0).kappa
+    flat = analyse(tr.t, tr.x, tr.y, length=1.0, windows=0, gamma=None).kappa
     # kappa_rod = kappa_2d / ((1 - kappa_2d)(1 + gamma kappa_2d)), gamma = 0.1
     assert rod == pytest.approx(flat / ((1 - flat) * (1 + 0.1 * flat)), rel=1e-9)
     assert rod / flat - 1 == pytest.approx(0.9 * flat, rel=0.1)

@@ -70,7 +70,10 @@ def test_single_track_named_wrongly():
 
 
 def test_frame_column_without_time_needs_fps():
-    with pytest.raises(ValueError, match="frame column but no time column: pass fps="):
+    with pytest.raises(
+        ValueError,
+        match="frame column but no time column: pass the frame rate, --fps on the command line",
+    ):
         load_csv(FIXTURES / "frame_only.txt")
 
 

@@ -1671,17 +1671,17 @@ def _ch7():
         return out
 
     def measure_test(rec):
-        for attr in ("source", "meta", "sigma_y", "zeta_x"):
+        for attr in ("source", "rotation", "sigma_y", "zeta_x"):
             if not hasattr(rec, attr):
                 return f"got a {type(rec).__name__}; expected the Modulation record of analyse."
         if rec.source != "experiment":
             return "use experiment.analyse on the track."
-        rot = rec.meta.get("rotation", rec.meta.get("rotate"))
+        rot = rec.rotation
         if rot is None or abs(rot - math.radians(2.0)) > 0.01:
             if rot is not None and abs(rot - 2.0) < 1e-9:
                 return "rotate is in radians: 2° is np.deg2rad(2), not 2."
             return "pass the camera tilt as rotate (in radians)."
-        if rec.meta.get("t_release") is None:
+        if getattr(rec, "t_release", None) is None:
             return "pass t_release, so that the signs of ζ refer to the release."
         return None
 
@@ -1831,7 +1831,8 @@ def _ch7():
                         source="experiment",
                         sigma_y=1.0,
                         zeta_x=-0.03,
-                        meta={"rotation": 2.0, "t_release": -1.5},
+                        rotation=2.0,
+                        t_release=-1.5,
                     ),
                     "radians",
                 ),
@@ -1840,7 +1841,8 @@ def _ch7():
                         source="experiment",
                         sigma_y=1.0,
                         zeta_x=0.03,
-                        meta={"rotation": math.radians(2.0), "t_release": None},
+                        rotation=math.radians(2.0),
+                        t_release=None,
                     ),
                     "t_release",
                 ),
@@ -1985,7 +1987,7 @@ def _ch8():
                         STORED["synthetic_tilt_deg"] - 3.0,
                         "you turned the data the other way: x' = x cos θ + y sin θ.",
                     ),
-                    (math.radians(tilt), "meta['rotation'] is in radians; give degrees."),
+                    (math.radians(tilt), "rotation is in radians; give degrees."),
                 ],
                 mistake_rtol=0.08,
             ),  # fmt: skip

@@ -194,8 +194,11 @@ def coverage(n: int = 30, *, seed: int = 2026, progress: bool = False) -> Covera
     pulls = [abs(r.pull) if r.pull is not None else math.inf for r in records]
     within_2 = float(np.mean([p <= 2 for p in pulls]))
     within_3 = float(np.mean([p <= 3 for p in pulls]))
-    long = [r.relative_error for r in records
-            if r.n_periods is not None and r.n_periods >= 3 and r.relative_error is not None]  # fmt: skip
+    long = [
+        r.relative_error
+        for r in records
+        if r.n_periods is not None and r.n_periods >= 3 and r.relative_error is not None
+    ]
     worst = max(long) if long else None
     passed = (
         within_2 >= TARGETS["within_2"]
