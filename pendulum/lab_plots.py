@@ -22,7 +22,7 @@ from .labels import COMPONENT_COLORS, SOURCE_LABELS
 from .plots import _ax, _styled, _tidy
 from .records import Trajectory
 
-__all__ = ["envelope", "error_map"]
+__all__ = ["envelope", "error_map", "coverage"]
 
 
 @_styled
@@ -105,3 +105,46 @@ def _percent():
     from matplotlib.ticker import FuncFormatter
 
     return FuncFormatter(lambda v, _: f"{100 * v:+g} %" if not math.isclose(v, 0) else "0")
+
+
+@_styled
+def coverage(result, axes=None):
+    """The coverage study (:mod:`pendulum.studies.lab_coverage`): do the error bars cover κ?
+
+    Left: each record's pull ``(κ_found − κ_true)/error`` against the modulation
+    periods it spans, with the bands of 2 and 3 error bars. Right: the error bar
+    relative to κ, with the 8 % mark for records of at least 3 periods. Returns
+    ``(fig, (ax_pull, ax_error))``.
+    """
+    import matplotlib.pyplot as plt
+
+    if axes is None:
+        fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.4), constrained_layout=True)
+    else:
+        fig = axes[0].figure
+    ax_p, ax_e = axes
+    recs = [r for r in result.records if r.pull is not None]
+    n = np.array([r.n_periods for r in recs])
+    pull = np.array([r.pull for r in recs])
+    rel = np.array([100 * r.relative_error for r in recs])
+    kap = np.array([r.settings["kappa"] for r in recs])
+    for band, shade in ((3, "0.93"), (2, "0.85")):
+        ax_p.axhspan(-band, band, color=shade, zorder=0, label=f"within {band} error bars")
+    sc = ax_p.scatter(n, pull, c=np.log10(kap), cmap="viridis", s=22, zorder=3)
+    ax_p.axhline(0, color="k", lw=0.6)
+    ax_p.set_xlabel("modulation periods filmed")
+    ax_p.set_ylabel(r"$(\kappa_\mathrm{found} - \kappa_\mathrm{true})$ / error bar")
+    ax_p.set_ylim(-3.5, 3.5)
+    ax_p.legend(loc="lower right", fontsize="small")
+    ax_e.scatter(n, rel, c=np.log10(kap), cmap="viridis", s=22, zorder=3)
+    ax_e.axhline(8, color="k", ls="--", lw=1, label="8 % (target, ≥ 3 periods)")
+    ax_e.axvline(3, color="0.5", ls=":", lw=1)
+    ax_e.set_xlabel("modulation periods filmed")
+    ax_e.set_ylabel(r"error bar / $\kappa$ (%)")
+    ax_e.set_yscale("log")
+    ax_e.legend(loc="upper right", fontsize="small")
+    cb = fig.colorbar(sc, ax=ax_e)
+    cb.set_label(r"$\log_{10} \kappa_\mathrm{true}$")
+    for a in axes:
+        _tidy(a)
+    return fig, (ax_p, ax_e)

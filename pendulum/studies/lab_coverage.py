@@ -23,7 +23,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["RANGES", "TARGETS", "CoverageRecord", "Coverage", "draw_records", "coverage"]
+__all__ = [
+    "RANGES",
+    "TARGETS",
+    "STORED",
+    "CoverageRecord",
+    "Coverage",
+    "draw_records",
+    "coverage",
+    "summarise",
+    "stored",
+]
 
 #: The ranges the records are drawn from (uniform unless said otherwise).
 RANGES = {
@@ -44,6 +54,9 @@ TARGETS = {"within_2": 0.9, "within_3": 1.0, "max_error_3_periods": 0.08}
 MIN_DRAWN_PERIODS = 2.5
 #: Frame rate of the synthetic films.
 FPS = 30.0
+#: The full study as computed by ``benchmarks/bench_lab_coverage.py --write`` and shipped
+#: in :mod:`pendulum.data` (chapter 8 draws it; a test recomputes its first records).
+STORED = "lab_coverage.json"
 
 
 @dataclass(frozen=True)
@@ -103,6 +116,25 @@ class Coverage:
     max_error_3_periods: float | None
     passed: bool
     seconds: float
+
+    def to_json(self) -> dict:
+        """The study as plain JSON-ready data (:func:`stored` reads it back)."""
+        return {
+            "records": [
+                {
+                    "settings": r.settings,
+                    "kappa": r.kappa,
+                    "kappa_error": r.kappa_error,
+                    "n_periods": r.n_periods,
+                    "pull": r.pull,
+                    "relative_error": r.relative_error,
+                    "budget": r.budget,
+                    "note": r.note,
+                }
+                for r in self.records
+            ],  # fmt: skip
+            "seconds": self.seconds,
+        }
 
 
 def _expected_periods(kappa, x0, y0, film_s, length, g=9.81):
@@ -191,6 +223,12 @@ def coverage(n: int = 30, *, seed: int = 2026, progress: bool = False) -> Covera
     start = time.perf_counter()
     records = tuple(_one(s) for s in track(draw_records(n, seed=seed), enabled=progress,
                                             desc="coverage study", unit="record"))  # fmt: skip
+    return summarise(records, seconds=time.perf_counter() - start)
+
+
+def summarise(records, *, seconds: float = 0.0) -> Coverage:
+    """The :class:`Coverage` summary of analysed records."""
+    records = tuple(records)
     pulls = [abs(r.pull) if r.pull is not None else math.inf for r in records]
     within_2 = float(np.mean([p <= 2 for p in pulls]))
     within_3 = float(np.mean([p <= 3 for p in pulls]))
@@ -205,4 +243,17 @@ def coverage(n: int = 30, *, seed: int = 2026, progress: bool = False) -> Covera
         and within_3 >= TARGETS["within_3"]
         and (worst is None or worst <= TARGETS["max_error_3_periods"])
     )
-    return Coverage(records, within_2, within_3, worst, passed, time.perf_counter() - start)
+    return Coverage(records, within_2, within_3, worst, passed, seconds)
+
+
+def stored() -> Coverage:
+    """The full study shipped with the package (:data:`STORED`), as a :class:`Coverage`."""
+    import json
+
+    from .. import data
+
+    raw = json.loads(data.read_text(STORED))
+    records = [CoverageRecord(r["settings"], r["kappa"], r["kappa_error"], r["n_periods"],
+                              r["pull"], r["relative_error"], r["budget"], r["note"])
+               for r in raw["records"]]  # fmt: skip
+    return summarise(records, seconds=raw["seconds"])
