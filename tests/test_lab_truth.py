@@ -86,9 +86,15 @@ def test_done_when_damped_large_release(tmp_path):
 def test_coverage_subset():
     """The first records of the seeded coverage study: the truth within 2σ (3σ in all) and
     error bars of at most 8 % where a record spans 3 modulation periods."""
-    from pendulum.studies.lab_coverage import TARGETS, coverage
+    from pendulum.studies.lab_coverage import TARGETS, coverage, stored
 
     c = coverage(3)
+    # the copy chapter 8 draws is what the code computes (its first records, again)
+    kept = stored().records[:3]
+    assert [r.settings for r in kept] == [r.settings for r in c.records]
+    for a, b in zip(kept, c.records, strict=True):
+        assert b.kappa == pytest.approx(a.kappa, rel=1e-4)
+        assert b.kappa_error == pytest.approx(a.kappa_error, rel=0.05)
     assert all(r.pull is not None for r in c.records), [r.note for r in c.records]
     assert all(abs(r.pull) <= 2 for r in c.records), [r.pull for r in c.records]
     assert c.max_error_3_periods is None or c.max_error_3_periods <= TARGETS["max_error_3_periods"]

@@ -6,7 +6,7 @@ on Binder, on Colab and in a downloaded copy of a notebook.
 
 >>> from pendulum import data
 >>> data.names()
-('synthetic_tracker.txt',)
+('lab_coverage.json', 'synthetic_tracker.txt')
 >>> data.path("synthetic_tracker.txt").name
 'synthetic_tracker.txt'
 """
