@@ -14,10 +14,11 @@ PKG = Path(__file__).resolve().parents[1] / "pendulum"
 #: Layer of each top-level module or subpackage (see CONTRIBUTING.md).
 LAYERS = {
     **dict.fromkeys(("records", "params", "models", "lagrangian", "labels", "paper"), 0),
-    **dict.fromkeys(("progress", "errata", "tracker"), 0),
+    **dict.fromkeys(("progress", "errata", "tracker", "lab_result"), 0),
     **dict.fromkeys(("simulation", "spectral"), 1),
     **dict.fromkeys(("theory", "multiscale", "slowflow", "surfaces"), 2),
     **dict.fromkeys(("studies", "experiment", "explorer", "exercises", "lab", "static_frames"), 3),
+    **dict.fromkeys(("lab_kappa",), 3),
     **dict.fromkeys(("plots", "tables", "widgets", "_raster", "lab_plots", "lab_report"), 4),
     **dict.fromkeys(("cli", "cli_analyse", "__main__"), 5),
 }
