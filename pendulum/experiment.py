@@ -1058,7 +1058,8 @@ def analyse(
                             start=kappa_sf, model=model, gamma=gamma, n_lines=n_lines,
                             method=method)  # fmt: skip
             measured_release = release
-            release = refine_release(fit, release, measured_release, damping=max(0.0, damping),
+            release, tilt_bias = refine_release(fit, release, measured_release,
+                                     damping=max(0.0, damping),
                                      shift=shift, duration=duration, gamma=gamma,
                                      auto_rotation=rotate == "auto", n_lines=n_lines,
                                      method=method)  # fmt: skip
@@ -1069,6 +1070,13 @@ def analyse(
             kappa_note = f"no kappa: {exc}"
         else:
             kappa = fit.kappa
+            if rotate == "auto" and tilt_bias:
+                # the estimator's lean on this record's own model, taken off the tilt
+                rotation = float(rotation - tilt_bias)
+                if rotation_error is not None:
+                    rotation_error = math.hypot(rotation_error, 0.3 * tilt_bias)
+                    errors["rotation"] = rotation_error
+                rotation_method += "; corrected by the estimator's lean on the fitted model"
             if window_rows:
                 from .lab_kappa import window_scatter
 

@@ -240,7 +240,7 @@ def fit_kappa(ratio, release, damping, shift, duration, *, start, model="sphere"
 
 
 def refine_release(fit, release, measured, *, damping, shift, duration, gamma, auto_rotation,
-                   n_lines=6, method="naff") -> tuple[float, float]:  # fmt: skip
+                   n_lines=6, method="naff") -> tuple[tuple[float, float], float]:  # fmt: skip
     """Release amplitudes that the record's pipeline would measure as ``measured``.
 
     The release is read off the first swings of the record after turning it
@@ -252,17 +252,23 @@ def refine_release(fit, release, measured, *, damping, shift, duration, gamma, a
     estimated, then :func:`pendulum.experiment.release_amplitudes`); the
     difference between what they give and ``release`` is the pipeline's bias,
     and the returned release is ``release + (measured − what the model gives)``.
+
+    Returns ``(release, tilt_bias)``: the refined release and the tilt the
+    estimator finds on the untilted model (radians; 0 when the tilt was given),
+    to be taken off the record's estimated tilt.
     """
     from .experiment import _turn, estimate_rotation, release_amplitudes
 
     tau, x, y = _simulate_record(fit.kappa, release, damping, shift, duration, fit.model, gamma)
     x, y = x - x.mean(), y - y.mean()
+    rot = 0.0
     if auto_rotation:
         rot, _ = estimate_rotation(tau, x, y, damping=damping, n_lines=n_lines, method=method)
         x, y = _turn(x, y, rot)
     _, num = _ratio(tau, x, y, n_lines, method)
     seen = release_amplitudes(tau, x, y, num, damping=damping, shift=shift)
-    return tuple(float(r + (m - s)) for r, m, s in zip(release, measured, seen, strict=True))
+    out = tuple(float(r + (m - s)) for r, m, s in zip(release, measured, seen, strict=True))
+    return out, float(rot)
 
 
 def _bootstrap(fit, release, damping, shift, duration, dt, gamma, noise, n_lines, method, seed):

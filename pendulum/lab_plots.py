@@ -5,6 +5,8 @@ kind, an optional ``ax=``, returns ``(fig, ax)``, never ``plt.show()``):
 
 * :func:`envelope` — the amplitudes of x and y of a measured record against time in
   seconds, with the fitted decay ``exp(−damping ω_y t)``;
+* :func:`coverage` — the lab's coverage study: each record's error in units of its
+  error bar, and the error bars' size;
 * :func:`error_map` — a heat map of one theory's relative error in T from
   :func:`pendulum.lab.error_map`, with the curves where the paper's non-resonant
   denominators vanish.
@@ -128,23 +130,31 @@ def coverage(result, axes=None):
     pull = np.array([r.pull for r in recs])
     rel = np.array([100 * r.relative_error for r in recs])
     kap = np.array([r.settings["kappa"] for r in recs])
+    from matplotlib.colors import LogNorm
+    from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
+
+    norm = LogNorm(vmin=min(kap.min(), 0.005), vmax=max(kap.max(), 0.05))
     for band, shade in ((3, "0.93"), (2, "0.85")):
         ax_p.axhspan(-band, band, color=shade, zorder=0, label=f"within {band} error bars")
-    sc = ax_p.scatter(n, pull, c=np.log10(kap), cmap="viridis", s=22, zorder=3)
+    sc = ax_p.scatter(n, pull, c=kap, norm=norm, cmap="viridis", s=22, zorder=3)
     ax_p.axhline(0, color="k", lw=0.6)
     ax_p.set_xlabel("modulation periods filmed")
     ax_p.set_ylabel(r"$(\kappa_\mathrm{found} - \kappa_\mathrm{true})$ / error bar")
     ax_p.set_ylim(-3.5, 3.5)
     ax_p.legend(loc="lower right", fontsize="small")
-    ax_e.scatter(n, rel, c=np.log10(kap), cmap="viridis", s=22, zorder=3)
-    ax_e.axhline(8, color="k", ls="--", lw=1, label="8 % (target, ≥ 3 periods)")
+    ax_e.scatter(n, rel, c=kap, norm=norm, cmap="viridis", s=22, zorder=3)
+    ax_e.axhline(8, color="k", ls="--", lw=1, label="8 %: the target for 3 periods or more")
     ax_e.axvline(3, color="0.5", ls=":", lw=1)
     ax_e.set_xlabel("modulation periods filmed")
     ax_e.set_ylabel(r"error bar / $\kappa$ (%)")
     ax_e.set_yscale("log")
-    ax_e.legend(loc="upper right", fontsize="small")
+    ax_e.set_ylim(0.1, 15)
+    ax_e.yaxis.set_major_locator(FixedLocator([0.1, 0.2, 0.5, 1, 2, 5, 10]))
+    ax_e.yaxis.set_minor_locator(NullLocator())
+    ax_e.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    ax_e.legend(loc="upper left", fontsize="small")
     cb = fig.colorbar(sc, ax=ax_e)
-    cb.set_label(r"$\log_{10} \kappa_\mathrm{true}$")
+    cb.set_label(r"true $\kappa$")
     for a in axes:
         _tidy(a)
     return fig, (ax_p, ax_e)
