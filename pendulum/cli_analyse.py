@@ -2,8 +2,10 @@
 
 Reads a Tracker export (:func:`pendulum.tracker.load_csv`), analyses it
 (:func:`pendulum.experiment.analyse`: κ, T, damping, the lines, the camera's
-tilt), prints the report and the comparison with the theories
-(:func:`pendulum.lab.compare`), and with ``--plot`` writes a figure of the
+tilt), prints the result in plain words (:func:`pendulum.lab_report.summary`),
+the report, κ's error budget and the comparison with the theories
+(:func:`pendulum.lab.compare`); ``--json`` writes every number with its error
+and unit; with ``--plot`` it writes a figure of the
 record, its spectrum with the lines marked and the amplitude envelope. Bad
 input exits with code 2 and a one-line message (through :mod:`pendulum.cli`).
 """
@@ -76,9 +78,11 @@ def add_parser(sub, parent) -> argparse.ArgumentParser:
         "analyse",
         help="analyse a tracked pendulum (Tracker export): kappa, T and the comparison",
         description="Analyse a Tracker export of a filmed pendulum: the modulation period, "
-        "the damping, the lines, kappa (from the measured lines by the resonant slow flow) "
-        "and the camera's tilt, each with its error; then the comparison with the paper's "
-        "formulas, the slow flows and an exact-model simulation at the fitted kappa.",
+        "the damping, the lines, kappa (fitted by simulating the record's own model: the "
+        "measured release and damping, the sphere, the rod) and the camera's tilt, each with "
+        "its error and kappa's error budget; then the comparison with the paper's formulas, "
+        "the slow flows and an exact-model simulation at the fitted kappa. The first lines "
+        "say the result in plain words.",
         epilog=EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )

@@ -169,7 +169,7 @@ def compare(
     err = m.errors.get("period")
     rows = [
         ComparisonRow("experiment", _label("experiment"), T, T / omega_y, 0.0, 0.0,
-                      "" if err else "no error bar (record too short for sub-windows)")
+                      "" if err else "no error bar (analysed with windows=0)")
     ]  # fmt: skip
     for name in theories:
         th = _theory(name)
