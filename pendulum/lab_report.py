@@ -125,7 +125,7 @@ ADVICE = {
     "release": "film from the moment of release and give the release time (--t-release)",
     "decay": "film longer, so that the decay of the amplitude is measured better",
     "gamma": "weigh the rod and the bob and pass their mass ratio (--gamma)",
-    "model": "the rod's 3-D motion matters here; a stiffer rod or a smaller release reduces it",
+    "model": "use a stiffer rod or a smaller release, so that the rod's 3-D motion matters less",
     "fit": "the fit did not converge well: report this record",
 }
 
@@ -219,7 +219,8 @@ def summary(measurement: MeasuredModulation, comparison: Comparison | None = Non
 def _part(key: str) -> str:
     from .lab_kappa import BUDGET_PARTS
 
-    return dict(BUDGET_PARTS).get(key, key)
+    text = dict(BUDGET_PARTS).get(key, key)
+    return text[4:] if text.startswith("the ") else text
 
 
 def comparison(result: Comparison, *, caption: str | None = None) -> Table:
