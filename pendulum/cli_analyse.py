@@ -2,8 +2,10 @@
 
 Reads a Tracker export (:func:`pendulum.tracker.load_csv`), analyses it
 (:func:`pendulum.experiment.analyse`: κ, T, damping, the lines, the camera's
-tilt), prints the report and the comparison with the theories
-(:func:`pendulum.lab.compare`), and with ``--plot`` writes a figure of the
+tilt), prints the result in plain words (:func:`pendulum.lab_report.summary`),
+the report, κ's error budget and the comparison with the theories
+(:func:`pendulum.lab.compare`); ``--json`` writes every number with its error
+and unit; with ``--plot`` it writes a figure of the
 record, its spectrum with the lines marked and the amplitude envelope. Bad
 input exits with code 2 and a one-line message (through :mod:`pendulum.cli`).
 """
@@ -20,6 +22,10 @@ examples:
   python -m pendulum analyse pendulum/data/synthetic_tracker.txt --length 1
   python -m pendulum analyse run2.txt --length 0.82 --rotate 3.5 --plot run2.png
   python -m pendulum analyse two_tracks.txt --length 1 --track "mass B" --scale 0.0005
+  python -m pendulum analyse flat.txt --length 1 --gamma none --json result.json
+
+The first lines say the result in plain words; the expert tables follow. --json FILE
+writes every number with its error and unit (--json - prints the JSON alone).
 
 The tilt (--rotate) is estimated from the data by default ("auto"); pass an angle in
 degrees to impose one: the data are turned counter-clockwise by it onto the rod's axes.
@@ -40,6 +46,30 @@ def _rotate(text: str):
     return math.radians(v)
 
 
+class _NotGiven:
+    def __repr__(self) -> str:
+        return "not given"
+
+
+#: The default of --gamma: not measured (0.1, with GAMMA_RANGE in the error bar).
+GAMMA_NOT_GIVEN = _NotGiven()
+
+
+def _gamma(text: str):
+    if text.strip().lower() in ("none", "no", "0-d", "2d", "2-d"):
+        return None
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"--gamma must be a number >= 0 (the rod-to-bob mass ratio) or 'none' for an "
+            f"apparatus without a rod; got {text!r}"
+        ) from None
+    if not math.isfinite(v) or v < 0:
+        raise argparse.ArgumentTypeError(f"--gamma must be a number >= 0 or 'none'; got {text!r}")
+    return v
+
+
 def add_parser(sub, parent) -> argparse.ArgumentParser:
     """Register ``analyse`` on the sub-parsers ``sub`` of :func:`pendulum.cli.build_parser`."""
     from .cli import _float
@@ -48,9 +78,11 @@ def add_parser(sub, parent) -> argparse.ArgumentParser:
         "analyse",
         help="analyse a tracked pendulum (Tracker export): kappa, T and the comparison",
         description="Analyse a Tracker export of a filmed pendulum: the modulation period, "
-        "the damping, the lines, kappa (from the measured lines by the resonant slow flow) "
-        "and the camera's tilt, each with its error; then the comparison with the paper's "
-        "formulas, the slow flows and an exact-model simulation at the fitted kappa.",
+        "the damping, the lines, kappa (fitted by simulating the record's own model: the "
+        "measured release and damping, the sphere, the rod) and the camera's tilt, each with "
+        "its error and kappa's error budget; then the comparison with the paper's formulas, "
+        "the slow flows and an exact-model simulation at the fitted kappa. The first lines "
+        "say the result in plain words.",
         epilog=EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
@@ -73,10 +105,17 @@ def add_parser(sub, parent) -> argparse.ArgumentParser:
                    help="release time on the file's clock (default: the first frame)")  # fmt: skip
     p.add_argument("--model", choices=("sphere", "reduced"), default="sphere",
                    help="slow flow correcting kappa for amplitude (default sphere)")  # fmt: skip
-    p.add_argument("--gamma", type=_float("--gamma"), default=0.1,
-                   help="rod-to-bob mass ratio, rod kappa relation (default 0.1)")  # fmt: skip
+    p.add_argument("--gamma", type=_gamma, default=GAMMA_NOT_GIVEN,
+                   help="rod-to-bob mass ratio if you weighed them, or 'none' for no rod "
+                   "(default: 0.1, with 0 to 0.3 counted in the error bar)")  # fmt: skip
     p.add_argument("--no-exact", action="store_true",
                    help="skip the exact-model simulation in the comparison")  # fmt: skip
+    p.add_argument(
+        "--json",
+        metavar="FILE",
+        default=None,
+        help="write every number with its error and unit as JSON ('-': print it)",
+    )
     p.add_argument("--plot", metavar="PNG", default=None,
                    help="save a figure: record, spectrum with the lines, envelope")  # fmt: skip
     p.add_argument("--force", action="store_true",
@@ -95,13 +134,13 @@ def _check(args) -> None:
     check_positive("--scale", args.scale)
     if args.fps is not None:
         check_positive("--fps", args.fps)
-    if args.gamma < 0:
-        raise ValueError(f"--gamma must be >= 0; got {args.gamma:g}")
     cols = tuple(c.strip() for c in args.columns.split(","))
     if len(cols) != 3 or not all(cols):
         raise ValueError(f"--columns must name three columns, e.g. t,x,y; got {args.columns!r}")
     if not os.path.exists(args.file):
         raise ValueError(f"{args.file}: no such file")
+    if args.json is not None and args.json != "-":
+        _writable("--json", args.json)
     if args.plot is not None:
         _writable("--plot", args.plot)
         if not args.plot.lower().endswith((".png", ".pdf", ".svg")):
@@ -111,14 +150,21 @@ def _check(args) -> None:
 
 def run(args) -> int:
     """The ``analyse`` command; errors propagate to :mod:`pendulum.cli` (exit 2)."""
+    import json
+
     from . import lab, lab_report
     from .cli_track import for_analyse
     from .experiment import analyse
+    from .lab_kappa import GAMMA_RANGE
+    from .simulation import DEFAULT_GAMMA
     from .tracker import load_csv
     from .video import is_video
 
     _check(args)
     cols = tuple(c.strip() for c in args.columns.split(","))
+    gamma, gamma_range = args.gamma, None
+    if gamma is GAMMA_NOT_GIVEN:
+        gamma, gamma_range = DEFAULT_GAMMA, GAMMA_RANGE
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         if is_video(args.file):  # a video: track it first, then as with a Tracker file
@@ -127,17 +173,46 @@ def run(args) -> int:
             track = load_csv(args.file, columns=cols, track=args.track, fps=args.fps)
         mod = analyse(
             track.t, track.x, track.y, length=args.length, g=args.g, scale=args.scale,
-            rotate=args.rotate, t_release=args.t_release, model=args.model, gamma=args.gamma,
+            rotate=args.rotate, t_release=args.t_release, model=args.model, gamma=gamma,
+            gamma_range=gamma_range,
         )  # fmt: skip
+        comparison = None
+        if mod.kappa is not None:
+            comparison = lab.compare(mod, exact=not args.no_exact)
+    notes = [str(w.message).splitlines()[0] for w in caught]
+    if args.json is not None:
+        data = mod.to_json()
+        data["file"] = args.file
+        data["notes"] = notes
+        if comparison is not None:
+            data["comparison"] = [
+                {"source": r.source, "label": r.label, "period_s": r.period_s,
+                 "relative": r.relative, "n_sigma": r.n_sigma, "note": r.note}
+                for r in comparison.rows
+            ]  # fmt: skip
+        text = json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False)
+        if args.json == "-":
+            print(text)
+            return 0
+        with open(args.json, "w", encoding="utf-8") as fh:
+            fh.write(text + "\n")
     print(f"pendulum analyse: {args.file} ({len(track.t)} frames)")
+    print()
+    print(lab_report.summary(mod, comparison))
+    print()
     print(lab_report.report(mod))
-    for w in caught:
-        print(f"note: {str(w.message).splitlines()[0]}")
-    if mod.meta.get("kappa") is not None:
+    if mod.kappa_budget:
         print()
-        print(lab_report.comparison(lab.compare(mod, exact=not args.no_exact)))
+        print(lab_report.budget_parts(mod))
+    for note in notes:
+        print(f"note: {note}")
+    if comparison is not None:
+        print()
+        print(lab_report.comparison(comparison))
     else:
-        print(f"note: no comparison: {mod.meta.get('kappa_note')}")
+        print(f"note: no comparison: {mod.kappa_note}")
+    if args.json not in (None, "-"):
+        print(f"wrote {args.json}")
     if args.plot:
         _plot(track, mod, args.plot)
         print(f"wrote {args.plot}")

@@ -29,12 +29,13 @@ Damping
 -------
 A real pendulum decays; :func:`pendulum.simulate` models that as viscous
 damping, amplitude ``∝ exp(-damping t)``. :func:`analyse` estimates that rate
-(``meta["damping"]``). NAFF on the raw decaying signal still finds the lines:
+(``damping``). NAFF on the raw decaying signal still finds the lines:
 the record then measures the modulation *at the amplitude it has in the middle
 of the record*, about ``exp(-damping t_mid)`` times the release amplitude
-(``meta["amplitude_factor_mid"]``). Compare with a theory evaluated at the
+(``amplitude_factor_mid``). Compare with a theory evaluated at the
 release point scaled by that factor (``tests/test_experiment.py`` checks this
-against undamped simulations).
+against undamped simulations). κ does not rely on that approximation: it is
+fitted by simulating the decaying record itself (:mod:`pendulum.lab_kappa`).
 """
 
 from __future__ import annotations
@@ -46,6 +47,8 @@ from typing import Any
 
 import numpy as np
 
+from .lab_kappa import GAMMA_RANGE
+from .lab_result import MeasuredModulation
 from .params import check_finite, check_positive, plain
 from .records import Modulation, Trajectory
 from .simulation import DEFAULT_GAMMA
@@ -150,8 +153,99 @@ def _check_inputs(t, x, y, length, g, scale, rotate, t_release, min_periods):
     return t, x, y, length, g, scale, rotate, t_release, min_periods
 
 
+#: The swing frequency seen in the data may differ from ``sqrt(g/l)`` by at most
+#: this fraction before :func:`analyse` refuses the length.
+LENGTH_TOLERANCE = 0.2
+#: The same, for a flag in the result (not a refusal).
+LENGTH_FLAG = 0.03
+#: Largest swing amplitude, in units of ``l``, that :func:`analyse` accepts.
+MAX_AMPLITUDE = 0.5
+#: Longest even grid :func:`analyse` resamples onto; longer records are decimated.
+MAX_SAMPLES = 40_000
+
+
+def _swing_frequency(t: np.ndarray, x: np.ndarray, y: np.ndarray) -> float | None:
+    """The strongest frequency of the swing (rad/s), from a quick spectrum of the data."""
+    n = min(len(t), 1 << 16)
+    grid = np.linspace(t[0], t[-1], n)
+    found = []
+    for v in (x, y):
+        u = np.interp(grid, t, v)
+        u = (u - u.mean()) * np.hanning(n)
+        amp = np.abs(np.fft.rfft(u))
+        amp[0] = 0.0
+        k = int(np.argmax(amp))
+        if amp[k] > 20 * float(np.median(amp)):  # a line, not the noise's largest bin
+            found.append((float(amp[k]), 2 * math.pi * k / (grid[-1] - grid[0])))
+    strong = [f for a, f in found if a >= 0.1 * max(a for a, _ in found)]
+    # the higher of the two main lines is σ_y ≈ ω_y (the rod lowers σ_x); a component
+    # without a swing (a planar swing's other axis) only shows its noise, and is ignored
+    return max(strong) if strong else None
+
+
+def _check_units(t, x, y, length, g, scale):
+    """Refuse a length or a scale that the data contradict; return a flag or None."""
+    xs, ys = x * scale, y * scale
+    size = max(1.0, float(np.max(np.abs(xs))), float(np.max(np.abs(ys))))
+    if max(float(np.ptp(xs)), float(np.ptp(ys))) <= 1e-9 * size:
+        return None  # constant: refused below, with its own message
+    amplitude = max(float(np.percentile(np.abs(v - np.median(v)), 99.5)) for v in (xs, ys))
+    if amplitude > MAX_AMPLITUDE * length:
+        raise ValueError(
+            f"the bob swings by {amplitude:.4g} m on a {length:g} m pendulum (more than "
+            f"{MAX_AMPLITUDE:g} of its length): are x and y in pixels or centimetres? Pass the "
+            "metres per unit as --scale on the command line (scale= in Python), and the length "
+            "in metres (--length)"
+        )
+    omega = _swing_frequency(t, x, y)
+    if omega is None:
+        return None
+    expected = math.sqrt(g / length)
+    seen_length = g / (omega * omega)
+    if abs(omega / expected - 1) > LENGTH_TOLERANCE:
+        raise ValueError(
+            f"the bob swings every {2 * math.pi / omega:.4g} s, which means a pendulum about "
+            f"{seen_length:.3g} m long; the length given is {length:g} m (a swing of "
+            f"{2 * math.pi / expected:.4g} s). Is the length in metres? Pass it as --length on "
+            "the command line (length= in Python), from the suspension to the bob's centre"
+        )
+    if abs(omega / expected - 1) > LENGTH_FLAG:
+        return (
+            f"the swings suggest a length of {seen_length:.3g} m, not {length:g} m: check "
+            "--length (κ depends on it only weakly, T in seconds not at all)"
+        )
+    return None
+
+
+def _decimate(t, x, y, note):
+    """Block means of ``k`` samples, so that at most :data:`MAX_SAMPLES` remain."""
+    k = int(math.ceil(len(t) / MAX_SAMPLES))
+    if k <= 1:
+        return t, x, y, note
+    m = (len(t) // k) * k
+    dt = float(t[1] - t[0])
+
+    def block(v):
+        return v[:m].reshape(-1, k).mean(axis=1)
+
+    grid = t[0] + (k - 1) * dt / 2 + k * dt * np.arange(m // k)
+    note = dict(note)
+    note["sampling"] += (
+        f"; decimated by block means of {k} samples to {m // k} samples at dt = {k * dt:.6g} s"
+    )
+    return grid, block(x), block(y), note
+
+
 def _uniform(t: np.ndarray, x: np.ndarray, y: np.ndarray, omega_y: float):
-    """Return the record on an even grid, and a note on what was done."""
+    """Return the record on an even grid (at most :data:`MAX_SAMPLES` samples), and a note."""
+    grid, xs, ys, dt, note = _even(t, x, y, omega_y)
+    if len(grid) > MAX_SAMPLES:
+        grid, xs, ys, note = _decimate(grid, xs, ys, note)
+        dt = float(grid[1] - grid[0])
+    return grid, xs, ys, dt, note
+
+
+def _even(t: np.ndarray, x: np.ndarray, y: np.ndarray, omega_y: float):
     n = len(t)
     dt_even = (t[-1] - t[0]) / (n - 1)
     deviation = np.max(np.abs(t - (t[0] + dt_even * np.arange(n))))
@@ -174,6 +268,9 @@ def _uniform(t: np.ndarray, x: np.ndarray, y: np.ndarray, omega_y: float):
             f"swing ({MAX_GAP / omega_y:.4g} s): interpolation cannot bridge it. Re-track those "
             "frames, or analyse the parts before and after the gap separately."
         )
+    # The grid is never finer than MAX_SAMPLES over the record (a file of 1e-7 s steps
+    # would otherwise ask for gigabytes); the lines need only dt <= 1/ω_y.
+    dt = max(dt, (t[-1] - t[0]) / (MAX_SAMPLES - 1))
     m = int(math.floor((t[-1] - t[0]) / dt + 1e-9)) + 1
     grid = t[0] + dt * np.arange(m)
     xs, ys = CubicSpline(t, x)(grid), CubicSpline(t, y)(grid)
@@ -411,11 +508,12 @@ def estimate_rotation(
     return float(rotation), "auto: directions of the sigma_x and sigma_y lines"
 
 
-def release_amplitudes(tau, x, y, num: Modulation, *, damping=0.0, shift=0.0):
+def release_amplitudes(tau, x, y, num: Modulation, *, damping=0.0, shift=0.0,
+                       swings=RELEASE_SWINGS):  # fmt: skip
     """Release amplitudes ``(x0, y0)``, from the first swings of the record.
 
     Fits ``exp(-damping t) (a cos σt + b sin σt) + c`` to each component over its
-    first :data:`RELEASE_SWINGS` swings (σ = its main line) and takes the
+    first ``swings`` (default :data:`RELEASE_SWINGS`) swings (σ = its main line) and takes the
     amplitude ``sqrt(a² + b²)``, undoing the decay since release (``shift``,
     in ``1/ω_y``, when the release time is known). Over a few swings the slow
     flow hardly moves the amplitudes (released from rest they start at a
@@ -424,7 +522,7 @@ def release_amplitudes(tau, x, y, num: Modulation, *, damping=0.0, shift=0.0):
     component with no line).
     """
     out = []
-    span = RELEASE_SWINGS * 2 * math.pi
+    span = swings * 2 * math.pi
     m = tau <= tau[0] + span
     tt = tau[m] - tau[0]
     env = np.exp(-damping * tt)
@@ -436,6 +534,31 @@ def release_amplitudes(tau, x, y, num: Modulation, *, damping=0.0, shift=0.0):
         A = np.column_stack([np.ones_like(tt), env * np.cos(f * tt), env * np.sin(f * tt)])
         coef, *_ = np.linalg.lstsq(A, sig[m], rcond=None)
         out.append(float(math.hypot(coef[1], coef[2]) * math.exp(damping * (shift + tau[0]))))
+    return tuple(out)
+
+
+def release_errors(tau, x, y, num: Modulation, release, *, damping=0.0, shift=0.0,
+                   rotation_error=None, noise=(0.0, 0.0)):  # fmt: skip
+    """Standard errors of :func:`release_amplitudes` ``(x0, y0)``, units of ``l``.
+
+    Three parts in quadrature: the fit's bias from the exchange of energy
+    during the fitted swings (it grows as the square of the fitted span, so a
+    third of the difference between fits over :data:`RELEASE_SWINGS` and
+    twice that estimates it); the tracking noise (``noise`` in units of ``l``,
+    ``s sqrt(2/N)`` over the ``N`` fitted samples); and the tilt's error,
+    which moves ``y0 δθ`` into x and ``x0 δθ`` into y.
+    """
+    dt = float(tau[1] - tau[0])
+    n_fit = max(3.0, RELEASE_SWINGS * 2 * math.pi / dt)
+    longer = release_amplitudes(tau, x, y, num, damping=damping, shift=shift,
+                                swings=2 * RELEASE_SWINGS)  # fmt: skip
+    out = []
+    other = (release[1], release[0])
+    for i in (0, 1):
+        bias = abs(longer[i] - release[i]) / 3
+        stat = float(noise[i]) * math.sqrt(2 / n_fit)
+        tilt = 0.0 if rotation_error is None else abs(other[i]) * float(rotation_error)
+        out.append(math.sqrt(bias * bias + stat * stat + tilt * tilt))
     return tuple(out)
 
 
@@ -581,7 +704,7 @@ def _kappa_or_none(num, release, rms, model, gamma):
 
 def _window_errors(tau, xc, yc, rotate, rotation, windows, n_lines, method, model, gamma,
                    shift, release, num_full, omega_y, damping, damping_err, kappa,
-                   rms_full):  # fmt: skip
+                   rms_full, windows_out=None):  # fmt: skip
     """Standard errors from the scatter over overlapping sub-windows of the record.
 
     Each window is measured as the whole record is (its own damping, tilt and
@@ -637,6 +760,8 @@ def _window_errors(tau, xc, yc, rotate, rotation, windows, n_lines, method, mode
         for k, v in vals.items():
             if v is not None:
                 rows.setdefault(k, []).append(float(v))
+        if windows_out is not None:
+            windows_out.append({"t0": float(tau[m][0]), "t1": float(tau[m][-1]), **vals})
     scale = math.sqrt(w / D)
     errors = {k: float(np.std(v, ddof=1) * scale) for k, v in rows.items() if len(v) >= 2}
     if "period" in errors:
@@ -667,9 +792,20 @@ def analyse(
     min_periods: float = 2.0,
     model: str = "sphere",
     gamma: float | None = DEFAULT_GAMMA,
+    gamma_range: tuple[float, float] | None = GAMMA_RANGE,
     windows: int = 4,
-) -> Modulation:
-    """Measure the modulation of a tracked pendulum, in the paper's units.
+) -> MeasuredModulation:
+    """Measure a filmed pendulum: its coupling κ and modulation period, with honest errors.
+
+    In plain words: give the times and positions of the bob (from Tracker)
+    and the pendulum's length. The analysis finds how fast the swing turns
+    between the two directions (the modulation period T, in seconds), how
+    fast it dies away (the damping), and the coupling κ of the rod: it
+    simulates your own pendulum — released where yours was, decaying as yours
+    does, on a sphere, with the rod — and adjusts κ until the simulation's
+    lines match the film's. Every number comes with an error bar that counts
+    the tracking noise, the film's length, the release and decay estimates
+    and what is not known about the rod (see ``kappa_budget``).
 
     Parameters
     ----------
@@ -697,13 +833,13 @@ def analyse(
         axes: ``x' = x cos(rotate) − y sin(rotate)``,
         ``y' = x sin(rotate) + y cos(rotate)``. If the camera's axes are turned
         by ``θ`` counter-clockwise from the rod's, pass ``rotate=θ``. This is
-        the one sign convention of ``meta["rotation"]``. ``"auto"`` (the
+        the one sign convention of the result's ``rotation``. ``"auto"`` (the
         default) estimates the angle from the data: the σ_x line oscillates
         along the rod's x axis only and the σ_y line along y only, so the
         directions in which the two main lines swing give the rod's axes (see
         :func:`estimate_rotation`); the lower-frequency line is x. With one
         line only (a swing along an axis) the angle cannot be told from the
-        data: then 0 is used and ``meta["rotation_method"]`` says so.
+        data: then 0 is used and ``rotation_method`` says so.
     t_release : float, optional
         Time of release from rest on the clock of ``t`` (``<= t[0]``). The
         sign of ζ refers to the relative phase of the lines at this time,
@@ -724,40 +860,32 @@ def analyse(
         ``"sphere"`` (a real bob on a string, the default) or ``"reduced"``
         (the paper's paraboloid).
     gamma : float or None
-        Rod-to-bob mass ratio used to turn the linear detuning into κ with the
-        3-D rod's relation (the ``rod`` and ``exact`` models), ``>= 0``;
-        ``None`` uses the 2-D models' ``ω_x² = 1 − κ`` instead. It moves κ by
-        a relative ``O(κ)``; γ itself enters only at ``O(γκ²)``.
+        Rod-to-bob mass ratio, ``>= 0``: the record's model is then the 3-D
+        rod on the surface (``exact`` on the sphere, ``rod`` on the
+        paraboloid). ``None`` says there is no rod (a 2-D apparatus): the
+        2-D ``sphere`` or ``reduced`` model, ``ω_x² = 1 − κ``. γ moves κ by a
+        relative ``O(γκ)`` only.
+    gamma_range : (float, float) or None
+        The range of γ whose spread of κ enters the error budget when γ is
+        not known (default :data:`pendulum.lab_kappa.GAMMA_RANGE`); pass
+        ``None`` when γ was measured (weighed).
     windows : int
-        Number of overlapping sub-windows of the record whose scatter gives
-        the error bars (``>= 2``, or 0 to skip the error estimate).
+        Number of overlapping sub-windows of the record whose scatter, against
+        the fitted model, gives the statistical errors (``>= 2``), or 0 for a
+        quick look: no fit by simulation and no error bars (κ from the slow
+        flow at the rms amplitude).
 
     Returns
     -------
-    Modulation
-        ``source="experiment"``, fields dimensionless exactly as in
-        :func:`pendulum.modulation`. ``meta`` holds, among others:
-        ``omega_y`` (rad/s), ``period_s``, ``frequencies_hz`` (each σ in Hz),
-        ``offset_m`` (the mean position removed, camera axes), ``sampling``
-        and ``resampled``, ``dt`` and ``dt_s``, ``duration`` and
-        ``duration_s``, ``n_periods`` (record length over ``T``),
-        ``damping`` (dimensionless, as in :func:`pendulum.simulate`) with
-        ``damping_error``, ``damping_per_s``, ``decay_time_s`` (amplitude
-        ``1/e`` time), ``quality_factor`` (``1/(2 damping)``),
-        ``amplitude_factor_mid`` (see the module's *Damping*), ``noise_m``
-        (the tracking noise of x and y estimated from the spectrum, m),
-        ``insignificant`` (components or side lines dropped as noise), the
-        line tables ``lines_x``, ``lines_y``; and the lab's results:
-        ``kappa`` with ``kappa_error`` (see ``model``, ``gamma``),
-        ``rotation`` (rad, the convention of ``rotate``) with
-        ``rotation_error`` and ``rotation_method``, ``release`` (the release
-        amplitudes ``(x0, y0)`` in units of ``l``, from the first swings of the
-        record, see :func:`release_amplitudes`), ``amplitude_factor_rms``
-        (the rms decay factor over the record, which scales the release to
-        the amplitudes the record measures), ``errors`` (a dict of one
-        standard error per field: ``sigma_x``, ``sigma_y``, ``delta_sigma``,
-        ``period``, ``period_s``, ``damping``, ``kappa``, ``rotation``...)
-        with ``error_method``.
+    MeasuredModulation
+        A :class:`~pendulum.records.Modulation` (``source="experiment"``,
+        fields dimensionless exactly as in :func:`pendulum.modulation`) with
+        the lab's results as named fields: ``kappa`` ± ``kappa_error`` and its
+        ``kappa_budget``, ``period_s``, ``n_periods``, ``damping``,
+        ``quality_factor``, ``rotation`` ± ``rotation_error``, ``release`` ±
+        ``release_error``, ``errors`` (one standard error per quantity) and the
+        record's settings; see :class:`~pendulum.lab_result.MeasuredModulation`.
+        ``meta`` holds the spectral line tables only.
 
     Raises
     ------
@@ -771,7 +899,7 @@ def analyse(
     :data:`UNIFORM_TOLERANCE` of a frame interval of an even grid are taken
     as even (printed times are rounded); otherwise both coordinates are
     interpolated by cubic splines onto an even grid at the median step, and
-    ``meta["sampling"]`` says so; gaps over a quarter swing are refused;
+    ``sampling`` says so; gaps over a quarter swing are refused;
     (3) ``x, y`` times ``scale``, minus their means, rotated by ``rotate``;
     (4) dimensionless: ``t ω_y``, ``x/l``, ``y/l``; (5) the damping rate from
     the running mean of ``x² + y²`` over :data:`_DAMPING_WINDOW_SWINGS`
@@ -793,7 +921,7 @@ def analyse(
     >>> from pendulum.experiment import analyse, synthetic_measurement
     >>> m = synthetic_measurement(0.05, 0.05, 0.1, length=1.0, duration_s=300, seed=1)
     >>> mod = analyse(m.t, m.x, m.y, length=1.0)
-    >>> round(mod.meta["period_s"])
+    >>> round(mod.period_s)
     43
     """
     t, x, y, length, g, scale, rotate, t_release, min_periods = _check_inputs(
@@ -804,6 +932,11 @@ def analyse(
     if isinstance(n_lines, bool) or not isinstance(n_lines, (int, np.integer)) or n_lines < 2:
         raise ValueError(f"n_lines must be an integer >= 2; got {n_lines!r}")
     n_lines = int(n_lines)
+    t_release_given = t_release
+    if t_release is not None:  # an absolute clock (t ≈ 1.7e9 s): work from the first frame
+        t_release = t_release - t[0]
+    t = t - t[0]
+    length_flag = _check_units(t, x, y, length, g, scale)
     omega_y = math.sqrt(g / length)
     swing_s = 2 * math.pi / omega_y
 
@@ -863,7 +996,19 @@ def analyse(
     xd, yd = _turn(xc, yc, rotation)
     xs, ys = xd * length, yd * length
 
-    num, values, dropped_lines, floor = _measure(tau, xd, yd, n_lines, method)
+    try:
+        num, values, dropped_lines, floor = _measure(tau, xd, yd, n_lines, method)
+    except (IndexError, ZeroDivisionError, FloatingPointError) as exc:  # e.g. a chirp
+        raise ValueError(
+            f"the record's spectrum has no clear lines ({type(exc).__name__}: {exc}): is it a "
+            "pendulum swinging freely? Check the track (--track, --columns) and the units"
+        ) from None
+    bad = [k for k, v in values.items() if v is not None and not math.isfinite(v)]
+    if bad:
+        raise ValueError(
+            f"the record's spectrum gives non-finite {', '.join(bad)}: no clear lines; check the "
+            "track (--track, --columns) and that the bob swings freely"
+        )
     duration = float(tau[-1])
     if num.period is not None and duration < min_periods * num.period:
         raise ValueError(
@@ -881,84 +1026,173 @@ def analyse(
     t_mid = shift + duration / 2
     release = release_amplitudes(tau, xd, yd, num, damping=damping, shift=shift)
     rms = _rms_decay(damping, shift, shift + duration)
-    kappa, kappa_note = _kappa_or_none(num, release, rms, model, gamma)
-    meta: dict[str, Any] = {
-        "length": length,
-        "g": g,
-        "omega_y": omega_y,
-        "scale": scale,
-        "rotate": rotate,
-        "rotation": float(rotation),
-        "rotation_method": rotation_method,
-        "offset_m": offset,
-        **note,
-        "n_input": len(t),
-        "n_samples": len(tau),
-        "max_step_s": max_step,
-        "dt": dt,
-        "dt_s": float(dt_s),
-        "duration": duration,
-        "duration_s": duration / omega_y,
-        "t_release": t_release,
-        "since_release_s": shift / omega_y,
-        "phase_reference": "release" if t_release is not None else "first frame",
-        "n_periods": None if num.period is None else duration / num.period,
-        "period_s": None if num.period is None else num.period / omega_y,
-        "frequencies_hz": {
+    kappa_sf, kappa_note = _kappa_or_none(num, release, rms, model, gamma)
+    noise_m = {c: floor[c] * math.sqrt(len(tau) / 6) * length for c in ("x", "y")}
+    errors, error_method = _window_errors(
+        tau, xc, yc, rotate, rotation, windows, n_lines, method, model, gamma, shift, release,
+        num, omega_y, damping, damping_err, kappa_sf, rms, windows_out=(window_rows := []),
+    )  # fmt: skip
+    flags = [] if length_flag is None else [length_flag]
+    if error_method.startswith("none: record too short"):
+        flags.append(
+            "the record is too short for sub-windows: the statistical error comes from a "
+            "parametric bootstrap only"
+        )
+    rotation_error = errors.get("rotation")
+    release_err = release_errors(
+        tau, xd, yd, num, release, damping=damping, shift=shift,
+        rotation_error=rotation_error if rotate == "auto" else None,
+        noise=(noise_m["x"] / length, noise_m["y"] / length),
+    )  # fmt: skip
+    kappa = kappa_error = None
+    budget: dict[str, float] = {}
+    kappa_method = ""
+    ratio = None
+    if num.delta_sigma is not None and num.sigma_y is not None and min(release) > 0:
+        ratio = abs(num.delta_sigma) / num.sigma_y
+    if ratio is not None and windows != 0:
+        from .lab_kappa import fit_kappa, kappa_budget, refine_release
+
+        try:
+            fit = fit_kappa(ratio, release, max(0.0, damping), shift, duration,
+                            start=kappa_sf, model=model, gamma=gamma, n_lines=n_lines,
+                            method=method)  # fmt: skip
+            measured_release = release
+            release, tilt_bias = refine_release(fit, release, measured_release,
+                                     damping=max(0.0, damping),
+                                     shift=shift, duration=duration, gamma=gamma,
+                                     auto_rotation=rotate == "auto", n_lines=n_lines,
+                                     method=method)  # fmt: skip
+            fit = fit_kappa(ratio, release, max(0.0, damping), shift, duration,
+                            start=fit.kappa, slope=fit.slope, model=model, gamma=gamma,
+                            n_lines=n_lines, method=method)  # fmt: skip
+        except ValueError as exc:
+            kappa_note = f"no kappa: {exc}"
+        else:
+            kappa = fit.kappa
+            if rotate == "auto" and tilt_bias:
+                # the estimator's lean on this record's own model, taken off the tilt
+                rotation = float(rotation - tilt_bias)
+                if rotation_error is not None:
+                    rotation_error = math.hypot(rotation_error, 0.3 * tilt_bias)
+                    errors["rotation"] = rotation_error
+                rotation_method += "; corrected by the estimator's lean on the fitted model"
+            if window_rows:
+                from .lab_kappa import window_scatter
+
+                against = window_scatter(fit, window_rows, release=release,
+                                         damping=max(0.0, damping), shift=shift,
+                                         duration=duration, gamma=gamma, n_lines=n_lines,
+                                         method=method)  # fmt: skip
+                errors.update(against)
+                if "period" in against:
+                    errors["period_s"] = against["period"] / omega_y
+                error_method += "; each window against the same window of the fitted model"
+            budget, kappa_error, period_sd = kappa_budget(
+                fit, release=release, release_error=release_err, damping=max(0.0, damping),
+                damping_error=damping_err, shift=shift, duration=duration, dt=dt, model=model,
+                gamma=gamma, gamma_range=gamma_range, noise=(noise_m["x"] / length,
+                noise_m["y"] / length), window_error=errors.get("kappa"), n_lines=n_lines,
+                method=method,
+            )  # fmt: skip
+            if "period" not in errors and math.isfinite(period_sd):
+                errors["period"] = period_sd
+                errors["period_s"] = period_sd / omega_y
+            errors["kappa"] = kappa_error
+            kappa_method = (
+                f"direct simulation of the {fit.model} model (released from rest at the "
+                f"measured release, with the measured damping, over the filmed frames), "
+                f"analysed like the record; {fit.evaluations} simulations, fit converged to "
+                f"{fit.step:.1g}"
+            )
+            kappa_note = "fitted by simulating the record's own model"
+    elif ratio is not None:
+        kappa = kappa_sf  # windows=0: the quick estimate, no fit and no error bar
+        kappa_method = "slow flow at the rms amplitude (windows=0: no fit, no error bar)"
+    lines_meta = {
+        k: num.meta[k] for k in ("lines_x", "lines_y", "h_x", "h_y", "h_x_side", "h_y_side")
+        if k in num.meta
+    }  # fmt: skip
+    return MeasuredModulation(
+        **values,
+        source="experiment",
+        meta=lines_meta,
+        kappa=kappa,
+        kappa_error=kappa_error,
+        kappa_budget=budget,
+        kappa_method=kappa_method,
+        kappa_note=kappa_note,
+        kappa_slowflow=kappa_sf,
+        period_s=None if num.period is None else num.period / omega_y,
+        n_periods=None if num.period is None else duration / num.period,
+        errors=errors,
+        error_method=error_method,
+        length=length,
+        g=g,
+        omega_y=omega_y,
+        scale=scale,
+        rotate=rotate,
+        rotation=float(rotation),
+        rotation_error=rotation_error if rotate == "auto" else None,
+        rotation_method=rotation_method,
+        offset_m=offset,
+        sampling=note["sampling"],
+        resampled=note["resampled"],
+        max_gap_s=note.get("max_gap_s"),
+        n_input=len(t),
+        n_samples=len(tau),
+        max_step_s=max_step,
+        dt=dt,
+        dt_s=float(dt_s),
+        duration=duration,
+        duration_s=duration / omega_y,
+        t_release=t_release_given,
+        since_release_s=shift / omega_y,
+        phase_reference="release" if t_release is not None else "first frame",
+        frequencies_hz={
             k: (None if values[k] is None else values[k] * omega_y / (2 * math.pi))
             for k in ("sigma_x", "sigma_x_side", "sigma_y", "sigma_y_side", "delta_sigma")
         },
-        "damping": damping,
-        "damping_error": damping_err,
-        "damping_per_s": damping * omega_y,
-        "decay_time_s": (1 / (damping * omega_y)) if damping > 0 else math.inf,
-        "quality_factor": (1 / (2 * damping)) if damping > 0 else math.inf,
-        "amplitude_factor_mid": math.exp(-damping * t_mid),
-        "amplitude_factor_rms": rms,
-        "release": release,
-        "model": model,
-        "gamma": gamma,
-        "kappa": kappa,
-        "kappa_note": kappa_note,
-        "noise_m": {c: floor[c] * math.sqrt(len(tau) / 6) * length for c in ("x", "y")},
-        "insignificant": dropped_lines,
-        "method": method,
-    }
-    for k in ("lines_x", "lines_y", "h_x", "h_y", "h_x_side", "h_y_side"):
-        if k in num.meta:
-            meta[k] = num.meta[k]
-    errors, error_method = _window_errors(
-        tau, xc, yc, rotate, rotation, windows, n_lines, method, model, gamma, shift, release,
-        num, omega_y, damping, damping_err, kappa, rms,
-    )  # fmt: skip
-    meta["errors"] = errors
-    meta["error_method"] = error_method
-    meta["kappa_error"] = errors.get("kappa")
-    meta["rotation_error"] = errors.get("rotation")
-    return Modulation(**values, source="experiment", meta=meta)
+        damping=damping,
+        damping_error=damping_err,
+        damping_per_s=damping * omega_y,
+        decay_time_s=(1 / (damping * omega_y)) if damping > 0 else math.inf,
+        quality_factor=(1 / (2 * damping)) if damping > 0 else math.inf,
+        amplitude_factor_mid=math.exp(-damping * t_mid),
+        amplitude_factor_rms=rms,
+        release=release,
+        release_error=release_err,
+        model=model,
+        gamma=gamma,
+        gamma_range=None if gamma is None else gamma_range,
+        noise_m=noise_m,
+        insignificant=dropped_lines,
+        method=method,
+        flags=tuple(flags),
+    )
 
 
-def record(t, x, y, measurement: Modulation) -> Trajectory:
+def record(t, x, y, measurement: MeasuredModulation) -> Trajectory:
     """The measured record as :func:`analyse` saw it, as a :class:`Trajectory`.
 
     The same steps as :func:`analyse` with the measurement's settings (its
-    ``meta``: length, g, scale, the rotation it used): even sampling, offset
+    fields: length, g, scale, the rotation it used): even sampling, offset
     removed, turned onto the rod's axes, dimensionless. Velocities are
     central differences; ``kappa`` is the fitted κ and ``x0, y0`` the estimated
     release amplitudes. For figures (:func:`pendulum.plots.time_series`,
     :func:`pendulum.plots.spectrum`) and for :func:`amplitude_envelope`.
     """
-    m = measurement.meta
+    m = measurement
     t, x, y = _array("t", t), _array("x", x), _array("y", y)
-    omega_y = m["omega_y"]
+    omega_y = m.omega_y
     grid, xs, ys, _, _ = _uniform(t, x, y, omega_y)
-    xs, ys = xs * m["scale"] - m["offset_m"][0], ys * m["scale"] - m["offset_m"][1]
-    xd, yd = _turn(xs / m["length"], ys / m["length"], m["rotation"])
+    xs, ys = xs * m.scale - m.offset_m[0], ys * m.scale - m.offset_m[1]
+    xd, yd = _turn(xs / m.length, ys / m.length, m.rotation)
     tau = (grid - grid[0]) * omega_y
     return Trajectory(
         t=tau, x=xd, y=yd, vx=np.gradient(xd, tau), vy=np.gradient(yd, tau), X=None, vX=None,
-        model="measured", kappa=float(m.get("kappa") or 0.0), gamma=0.0,
-        x0=float(m["release"][0]), y0=float(m["release"][1]), vx0=0.0, vy0=0.0,
+        model="measured", kappa=float(m.kappa or 0.0), gamma=0.0,
+        x0=float(m.release[0]), y0=float(m.release[1]), vx0=0.0, vy0=0.0,
         backend="experiment", tol=0.0,
     )  # fmt: skip
 

@@ -5,6 +5,8 @@ kind, an optional ``ax=``, returns ``(fig, ax)``, never ``plt.show()``):
 
 * :func:`envelope` — the amplitudes of x and y of a measured record against time in
   seconds, with the fitted decay ``exp(−damping ω_y t)``;
+* :func:`coverage` — the lab's coverage study: each record's error in units of its
+  error bar, and the error bars' size;
 * :func:`error_map` — a heat map of one theory's relative error in T from
   :func:`pendulum.lab.error_map`, with the curves where the paper's non-resonant
   denominators vanish.
@@ -17,15 +19,16 @@ import math
 import numpy as np
 
 from .lab import ErrorMap
+from .lab_result import MeasuredModulation
 from .labels import COMPONENT_COLORS, SOURCE_LABELS
 from .plots import _ax, _styled, _tidy
-from .records import Modulation, Trajectory
+from .records import Trajectory
 
-__all__ = ["envelope", "error_map"]
+__all__ = ["envelope", "error_map", "coverage"]
 
 
 @_styled
-def envelope(record: Trajectory, measurement: Modulation, ax=None):
+def envelope(record: Trajectory, measurement: MeasuredModulation, ax=None):
     """Amplitudes of x and y of a measured record (:func:`pendulum.experiment.record`).
 
     The two amplitudes exchange energy with the modulation period and decay
@@ -35,14 +38,14 @@ def envelope(record: Trajectory, measurement: Modulation, ax=None):
     from .experiment import amplitude_envelope
 
     fig, ax = _ax(ax, figsize=(6.0, 3.2))
-    omega = measurement.meta["omega_y"]
+    omega = measurement.omega_y
     tc, ax_, ay_ = amplitude_envelope(record)
     ts = tc / omega
     ax.plot(ts, ax_, color=COMPONENT_COLORS["x"], label="amplitude of $x$")
     ax.plot(ts, ay_, color=COMPONENT_COLORS["y"], label="amplitude of $y$")
     total = np.sqrt(ax_**2 + ay_**2)
-    d = measurement.meta["damping"]
-    q = measurement.meta["quality_factor"]
+    d = measurement.damping
+    q = measurement.quality_factor
     ax.plot(ts, total[0] * np.exp(-d * (tc - tc[0])), "k--", lw=1,
             label=f"total, fitted decay ($Q$ = {q:.0f})")  # fmt: skip
     ax.plot(ts, total, color="0.5", lw=0.8, label="total amplitude")
@@ -104,3 +107,54 @@ def _percent():
     from matplotlib.ticker import FuncFormatter
 
     return FuncFormatter(lambda v, _: f"{100 * v:+g} %" if not math.isclose(v, 0) else "0")
+
+
+@_styled
+def coverage(result, axes=None):
+    """The coverage study (:mod:`pendulum.studies.lab_coverage`): do the error bars cover κ?
+
+    Left: each record's pull ``(κ_found − κ_true)/error`` against the modulation
+    periods it spans, with the bands of 2 and 3 error bars. Right: the error bar
+    relative to κ, with the 8 % mark for records of at least 3 periods. Returns
+    ``(fig, (ax_pull, ax_error))``.
+    """
+    import matplotlib.pyplot as plt
+
+    if axes is None:
+        fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.4), constrained_layout=True)
+    else:
+        fig = axes[0].figure
+    ax_p, ax_e = axes
+    recs = [r for r in result.records if r.pull is not None]
+    n = np.array([r.n_periods for r in recs])
+    pull = np.array([r.pull for r in recs])
+    rel = np.array([100 * r.relative_error for r in recs])
+    kap = np.array([r.settings["kappa"] for r in recs])
+    from matplotlib.colors import LogNorm
+    from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
+
+    norm = LogNorm(vmin=min(kap.min(), 0.005), vmax=max(kap.max(), 0.05))
+    for band, shade in ((3, "0.93"), (2, "0.85")):
+        ax_p.axhspan(-band, band, color=shade, zorder=0, label=f"within {band} error bars")
+    sc = ax_p.scatter(n, pull, c=kap, norm=norm, cmap="viridis", s=22, zorder=3)
+    ax_p.axhline(0, color="k", lw=0.6)
+    ax_p.set_xlabel("modulation periods filmed")
+    ax_p.set_ylabel(r"$(\kappa_\mathrm{found} - \kappa_\mathrm{true})$ / error bar")
+    ax_p.set_ylim(-3.5, 3.5)
+    ax_p.legend(loc="lower right", fontsize="small")
+    ax_e.scatter(n, rel, c=kap, norm=norm, cmap="viridis", s=22, zorder=3)
+    ax_e.axhline(8, color="k", ls="--", lw=1, label="8 %: the target for 3 periods or more")
+    ax_e.axvline(3, color="0.5", ls=":", lw=1)
+    ax_e.set_xlabel("modulation periods filmed")
+    ax_e.set_ylabel(r"error bar / $\kappa$ (%)")
+    ax_e.set_yscale("log")
+    ax_e.set_ylim(0.1, 15)
+    ax_e.yaxis.set_major_locator(FixedLocator([0.1, 0.2, 0.5, 1, 2, 5, 10]))
+    ax_e.yaxis.set_minor_locator(NullLocator())
+    ax_e.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    ax_e.legend(loc="upper left", fontsize="small")
+    cb = fig.colorbar(sc, ax=ax_e)
+    cb.set_label(r"true $\kappa$")
+    for a in axes:
+        _tidy(a)
+    return fig, (ax_p, ax_e)
