@@ -45,7 +45,7 @@ def _quiet_analyse(t, x, y):
 
 def test_the_analysis_is_honest_on_the_true_positions(video):
     m = _quiet_analyse(video.t, video.x, video.y)
-    assert abs(m.meta["kappa"] - KAPPA) <= m.meta["kappa_error"]
+    assert abs(m.kappa - KAPPA) <= m.kappa_error
 
 
 def test_track_then_analyse_and_analyse_video(video, tmp_path, capsys, monkeypatch):
@@ -56,10 +56,10 @@ def test_track_then_analyse_and_analyse_video(video, tmp_path, capsys, monkeypat
         warnings.simplefilter("error")  # not one frame lost
         tr = load_csv(out)
     m = _quiet_analyse(tr.t, tr.x, tr.y)
-    k, err = m.meta["kappa"], m.meta["kappa_error"]
+    k, err = m.kappa, m.kappa_error
     assert err is not None and err < 0.01 * KAPPA
     assert abs(k - KAPPA) <= err, (k, err)
-    truth = _quiet_analyse(video.t, video.x, video.y).meta["kappa"]
+    truth = _quiet_analyse(video.t, video.x, video.y).kappa
     assert abs(k - truth) <= err  # the tracker adds less than the error bar
 
     # analyse VIDEO: the same numbers without the file in between
@@ -76,6 +76,6 @@ def test_track_then_analyse_and_analyse_video(video, tmp_path, capsys, monkeypat
     capsys.readouterr()
     code = cli.main(["analyse", video.path, "--length", "1", "--scale", str(SCALE), "--no-exact"])
     assert code == 0, capsys.readouterr().err
-    direct = seen[0].meta
-    assert abs(direct["kappa"] - KAPPA) <= direct["kappa_error"]
-    assert direct["kappa"] == pytest.approx(k, rel=1e-4)  # only the file's rounding differs
+    direct = seen[0]
+    assert abs(direct.kappa - KAPPA) <= direct.kappa_error
+    assert direct.kappa == pytest.approx(k, rel=1e-4)  # only the file's rounding differs

@@ -68,13 +68,13 @@ def test_a_tilted_phone_moves_kappa_and_T_by_order_beta_squared(record):
     """
     t, x, y = record
     square = _analyse(t, x, y)
-    k0, T0 = square.meta["kappa"], square.meta["period_s"]
+    k0, T0 = square.kappa, square.period_s
 
     def moved(beta_deg, axis_deg):
         u, v = tilted_camera(x, y, math.radians(beta_deg), axis=math.radians(axis_deg),
                              distance=1.5)  # fmt: skip
         m = _analyse(t, u, v)
-        return (m.meta["kappa"] - k0) / k0, (m.meta["period_s"] - T0) / T0
+        return (m.kappa - k0) / k0, (m.period_s - T0) / T0
 
     _, dT_aligned = moved(10, 0)
     assert abs(dT_aligned) < 1e-6
