@@ -273,7 +273,8 @@ def peaks(signal, dt: float, *, n: int = 4, method: str = "naff") -> Peaks:
     # Strongest first. Amplitudes equal to 1e-12 of the strongest line cannot be ranked
     # at NAFF's precision (their order would hang on round-off): those go by frequency.
     amp = np.abs(c)
-    order = np.lexsort((q, -np.round(amp * (1e12 / amp.max()))))
+    top = amp.max() if amp.size else 1.0
+    order = np.lexsort((q, -np.round((amp / (top if top > 0 else 1.0)) * 1e12)))
     q, c = q[order], c[order]
     return Peaks(
         frequency=2 * np.pi * q / dt, amplitude=np.abs(c), phase=np.angle(c), method=method
