@@ -8,12 +8,16 @@ records of at least 3 modulation periods, and the time per record. Never fails
 on timing; prints whether the study's targets are met.
 
 Run: python benchmarks/bench_lab_coverage.py [N] [--write]
+Under CI (``CI=true``) without N it analyses the first 8 records only, to keep CI
+short; the full study is the default elsewhere, and the slow test
+``PENDULUM_FULL_COVERAGE=1 pytest tests/test_lab_truth.py`` runs it too.
 ``--write`` stores the study in pendulum/data/lab_coverage.json (chapter 8's figure).
 """
 
 from __future__ import annotations
 
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -21,7 +25,10 @@ from pendulum.studies.lab_coverage import STORED, TARGETS, coverage
 
 
 def main(argv):
-    n = int(next((a for a in argv if a.isdigit()), 30))
+    in_ci = os.environ.get("CI", "").lower() in {"true", "1", "yes"}
+    n = int(next((a for a in argv if a.isdigit()), 8 if in_ci else 30))
+    if n < 30:
+        print(f"a subset: the first {n} of the 30 records (the full study: N = 30)")
     c = coverage(n, progress=True)
     print(f"{n} records in {c.seconds:.0f} s ({c.seconds / n:.1f} s per record)")
     print(f"truth within 2 error bars: {100 * c.within_2:.0f} %  (target >= "
