@@ -27,9 +27,9 @@ Examples
 >>> t = modulation_table(a, b, headers=["numerics", "theory"], fields=["period"],
 ...                      relative_to=a)
 >>> print(t)
-quantity  numerics  theory   theory vs numerics
---------  --------  -------  ------------------
-T          314.159  320.571             +2.04 %
+quantity  numerics  theory   theory vs numerics: (theory − numerics)/|numerics|
+--------  --------  -------  --------------------------------------------------
+T          314.159  320.571                                             +2.04 %
 """
 
 from __future__ import annotations
@@ -186,15 +186,19 @@ class Table:
         out.extend(f'<th scope="col">{_html_text(h)}</th>' for h in self.headers)
         out.append("</tr></thead>")
         out.append("<tbody>")
+        # data-label: the column's header, shown before each cell when a phone stacks the
+        # table row by row (book/_ext/static/pendulum-book.css, phone.js).
+        labels = [html.escape(h, quote=True) for h in self.headers]
         for r, num in zip(self.rows, self._numeric, strict=True):
             out.append("<tr>")
             for j, (c, is_num) in enumerate(zip(r, num, strict=True)):
+                lab = f' data-label="{labels[j]}"'
                 if j == 0 and self.row_headers:
-                    out.append(f'<th scope="row">{_html_symbol(c)}</th>')
+                    out.append(f'<th scope="row"{lab}>{_html_symbol(c)}</th>')
                 elif is_num:
-                    out.append(f'<td class="num">{_html_number(c)}</td>')
+                    out.append(f'<td class="num"{lab}>{_html_number(c)}</td>')
                 else:
-                    out.append(f"<td>{_html_text(c)}</td>")
+                    out.append(f"<td{lab}>{_html_text(c)}</td>")
             out.append("</tr>")
         out.append("</tbody>")
         out.append("</table>")
@@ -278,6 +282,12 @@ def _is_number(value) -> bool:
     return value is None or (isinstance(value, numbers.Real) and not isinstance(value, bool))
 
 
+def _short(header: str) -> str:
+    """A header's name without its qualifiers: "numerics (reduced model)" -> "numerics"."""
+    cut = [k for k in (header.find(","), header.find(" (")) if k > 0]
+    return header[: min(cut)] if cut else header
+
+
 def _default_header(m: Modulation) -> str:
     return _SOURCE_LABELS.get(m.source, m.source)
 
@@ -308,7 +318,10 @@ def modulation_table(
     relative_to : Modulation or int, optional
         A reference record (or the index of one of ``mods``). Adds one column per other
         record with its relative difference ``(value − reference) / |reference|`` in
-        per cent; "—" where a value is missing or the reference is zero.
+        per cent; "—" where a value is missing or the reference is zero. The column's
+        header states that sign convention: ``"theory vs numerics: (theory −
+        numerics)/|numerics|"``, so a negative entry is a value below the reference (for a
+        negative quantity such as ζ_x, one larger in magnitude).
     digits : int, optional
         Significant digits of the values (keyword-only).
 
@@ -370,7 +383,12 @@ def modulation_table(
     if ref is not None:
         ref_header = headers[ref_index] if ref_index is not None else _default_header(ref)
         diffs = [(i, m) for i, m in enumerate(mods) if i != ref_index]
-        all_headers += [f"{headers[i]} vs {ref_header}" for i, _ in diffs]
+        # The header states the sign: (value − reference) / |reference|.
+        all_headers += [
+            f"{headers[i]} vs {ref_header}: ({_short(headers[i])} − {_short(ref_header)})"
+            f"/|{_short(ref_header)}|"
+            for i, _ in diffs
+        ]
         if len(set(all_headers)) != len(all_headers):
             raise ValueError(f"headers must differ from each other, got {all_headers!r}")
         rel = {i: m.relative_error(ref) for i, m in diffs}

@@ -16,12 +16,28 @@ load without console errors. Two things in the toolchain break that:
 - The same animation is an ``<img>`` without alt text (myst-nb's ``image: alt`` cell
   option applies to image outputs only). :func:`animation_alt_text` gives it the alt
   text of its cell's ``:mystnb: image: alt:`` option.
+
+Two more keep pages light and figures the same size of type:
+
+- myst-nb adds the widget manager (require.js, the 3.6 MB html-manager) and the
+  notebook's widget state to every page whose notebook saved any widget state, even
+  when no widget is displayed on it (a progress bar or a widget made in a cell that is
+  not shown). :func:`drop_idle_widget_manager` keeps them only on a page that shows a
+  live widget (a ``widget-view+json`` output).
+- A figure is shown at the size it was drawn for: :func:`figure_widths` gives every
+  cell-output PNG the CSS width of its size in inches (pixels / its dpi x 96 px), so
+  that 10 pt type is 13 px on the screen in every figure, whatever its pixel size
+  (a wide figure shrinks to the column). A figure drawn wider than the column links
+  to the full-size image (Sphinx's scaled-image link): tap it on a phone.
+- :func:`compress_images` re-encodes the built PNGs as 8-bit palette PNGs when that
+  saves more than a tenth of the file (line figures: a third of the size, same look).
 """
 
 from __future__ import annotations
 
 import html
 import re
+from pathlib import Path
 
 from docutils import nodes
 
@@ -75,9 +91,102 @@ def animation_alt_text(app, doctree, docname) -> None:
                 raw.replace_self(nodes.raw(text, text, format=raw["format"]))
 
 
+#: The scripts myst-nb adds for ipywidgets (``nb_ipywidgets_js`` in _config.yml).
+WIDGET_SCRIPTS = ("widgets-setup.js", "require.js", "embed-amd.js")
+WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+
+
+def _is_widget_script(js) -> bool:
+    if (js.attributes or {}).get("type") == WIDGET_STATE:
+        return True
+    name = (js.filename or "").rsplit("/", 1)[-1]
+    return name in WIDGET_SCRIPTS
+
+
+def drop_idle_widget_manager(app, pagename, templatename, context, doctree) -> None:
+    scripts = context.get("script_files")
+    body = context.get("body") or ""
+    if not scripts or WIDGET_VIEW in body:
+        return
+    scripts[:] = [js for js in scripts if not _is_widget_script(js)]
+
+
+#: CSS pixels per inch.
+CSS_DPI = 96.0
+
+
+def _png_size(path: Path):
+    from PIL import Image
+
+    with Image.open(path) as im:
+        dpi = im.info.get("dpi", (None, None))[0]
+        return im.size, dpi
+
+
+def figure_widths(app, doctree, docname) -> None:
+    for img in doctree.findall(nodes.image):
+        if any(k in img for k in ("width", "height", "scale")):
+            continue
+        uri = img.get("uri", "")
+        if not uri.lower().endswith(".png") or "://" in uri:
+            continue
+        # Only notebook outputs (myst-nb's images live in the jupyter_execute folder).
+        parent = img.parent
+        while parent is not None and not (
+            isinstance(parent, nodes.container) and parent.get("nb_element")
+        ):
+            parent = parent.parent
+        if parent is None:
+            continue
+        for base in (Path(app.srcdir), Path(app.srcdir) / Path(docname).parent, Path("/")):
+            path = base / uri.lstrip("/") if base != Path("/") else Path(uri)
+            if path.is_file():
+                break
+        else:
+            continue
+        try:
+            (width, _height), dpi = _png_size(path)
+        except Exception:  # noqa: BLE001 - not a PNG we can read: leave it as it is
+            continue
+        if not dpi or dpi < 50:
+            continue
+        img["width"] = f"{round(width / float(dpi) * CSS_DPI)}px"
+        img["classes"] = [*img.get("classes", []), "pendulum-figure"]
+
+
+def compress_images(app, exception) -> None:
+    if exception is not None or app.builder.format != "html":
+        return
+    from PIL import Image
+
+    folder = Path(app.outdir) / "_images"
+    for path in sorted(folder.glob("*.png")):
+        before = path.stat().st_size
+        if before < 60_000:
+            continue
+        try:
+            with Image.open(path) as im:
+                im.load()
+                info = {k: v for k, v in im.info.items() if k == "dpi"}
+                rgb = im.convert("RGBA") if "A" in im.getbands() else im.convert("RGB")
+            pal = rgb.quantize(256, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE)
+            tmp = path.with_suffix(".tmp.png")
+            pal.save(tmp, optimize=True, **info)
+        except Exception:  # noqa: BLE001 - leave an image Pillow cannot re-encode
+            continue
+        if tmp.stat().st_size < 0.9 * before:
+            tmp.replace(path)
+        else:
+            tmp.unlink()
+
+
 def setup(app):
     # After myst-nb has added its per-page (widget) scripts.
     app.connect("html-page-context", dedupe_scripts, priority=900)
     app.connect("html-page-context", drop_cdn_stylesheets, priority=900)
+    app.connect("html-page-context", drop_idle_widget_manager, priority=900)
     app.connect("doctree-resolved", animation_alt_text)
+    app.connect("doctree-resolved", figure_widths)
+    app.connect("build-finished", compress_images)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -1,0 +1,44 @@
+// Cues for boxes that scroll sideways (listed in _config.yml: html_js_files).
+// A table of pendulum.tables, the Explorer's readout or a display equation wider than
+// its column gets the class .is-scrollable: the stylesheet then shows the words
+// "more columns: scroll sideways" above a table, and a shadow at the edge where more
+// lies. On a narrow screen a table of five columns or more that does not fit is stacked
+// row by row instead (.is-stacked). Re-checked when MathJax has typeset the page, on a
+// resize and when a frame slider changes the readout.
+(function () {
+  var BOXES = '.pendulum-table, .frame-slider-readout, mjx-container[display="true"]';
+  function overflows(box) {
+    return box.scrollWidth > box.clientWidth + 1;
+  }
+  function mark() {
+    var narrow = window.innerWidth < 600;
+    document.querySelectorAll(BOXES).forEach(function (box) {
+      var table = box.querySelector("table");
+      if (box.classList.contains("pendulum-table") && table) {
+        box.classList.remove("is-stacked");
+        var cols = table.rows.length ? table.rows[0].cells.length : 0;
+        if (narrow && cols >= 5 && overflows(box)) box.classList.add("is-stacked");
+      }
+      box.classList.toggle("is-scrollable", overflows(box));
+    });
+  }
+  var timer = null;
+  function later() {
+    if (timer) clearTimeout(timer);
+    timer = setTimeout(mark, 60);
+  }
+  function start() {
+    mark();
+    if (window.MathJax && MathJax.startup && MathJax.startup.promise) {
+      MathJax.startup.promise.then(mark);
+    }
+  }
+  if (document.readyState === "loading") {
+    document.addEventListener("DOMContentLoaded", start);
+  } else {
+    start();
+  }
+  window.addEventListener("load", start);
+  window.addEventListener("resize", later);
+  document.addEventListener("input", later, true);
+})();
