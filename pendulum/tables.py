@@ -37,6 +37,7 @@ from __future__ import annotations
 import html
 import math
 import numbers
+import re
 from collections.abc import Sequence
 
 from .labels import FIELD_SYMBOLS as _FIELD_SYMBOLS
@@ -206,8 +207,18 @@ class Table:
         return "".join(out)
 
 
+#: A Greek symbol with an ASCII subscript, "σ_x", "ω_y" (not package names like "t_max").
+_GREEK_SUB = re.compile(r"([α-ωΑ-Ω])_([A-Za-z0-9]{1,3})(?![A-Za-z0-9_])")
+#: A hyphen-minus that is a minus sign: before a digit, at the start or after a space or "(".
+_MINUS = re.compile(r"(^|[\s(\[])-(?=[0-9.])")
+
+
 def _html_text(text: str) -> str:
-    return html.escape(str(text), quote=False)
+    """Escaped text; "σ_x" as σ<sub>x</sub>, a typographic minus, "± 0.1" kept on one line."""
+    out = html.escape(str(text), quote=False)
+    out = _GREEK_SUB.sub(r"\1<sub>\2</sub>", out)
+    out = _MINUS.sub("\\1\u2212", out)
+    return out.replace(" ± ", "\u00a0±\u00a0").replace("± ", "±\u00a0")
 
 
 def _html_number(text: str) -> str:

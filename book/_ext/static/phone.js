@@ -6,7 +6,9 @@
 // row by row instead (.is-stacked). Re-checked when MathJax has typeset the page, on a
 // resize and when a frame slider changes the readout.
 (function () {
-  var BOXES = '.pendulum-table, .frame-slider-readout, mjx-container[display="true"]';
+  var BOXES =
+    '.pendulum-table, .frame-slider-readout, .pst-scrollable-table-container, ' +
+    'mjx-container[display="true"]';
   function overflows(box) {
     return box.scrollWidth > box.clientWidth + 1;
   }
