@@ -138,6 +138,6 @@ def budget(result: Budget, *, caption: str | None = None) -> Table:
         rows.append(row)
     cap = caption or (
         f"Modulation period T (units of 1/ω_y) from each step of idealisation, γ = "
-        f"{result.gamma:g}; shares relative to the exact model's T"
+        f"{result.gamma:g}; a share is (T after the step − T before it)/T of the exact model"
     )
     return table(rows, headers, caption=cap)

@@ -150,6 +150,34 @@ STYLE = {
     "mathtext.fontset": "dejavusans",
 }
 
+
+def _house_style_in_kernels() -> bool:
+    """In a Jupyter kernel, make :data:`STYLE` the session's rcParams.
+
+    Every page of the book imports this module, so a figure drawn there with plain
+    pyplot (a quick log-log plot, a student's own figure) has the same fonts, colours
+    and resolution as the course's figures, which draw inside :func:`style` anyway.
+    Outside a kernel (scripts, pytest) nothing changes. Returns True when it applied.
+    """
+    import sys
+
+    if "ipykernel" not in sys.modules:
+        return False
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - ipykernel always brings IPython
+        return False
+    shell = get_ipython()
+    if shell is None or not hasattr(shell, "kernel"):
+        return False
+    interactive = mpl.rcParams["interactive"]
+    mpl.rcParams.update(STYLE)
+    dict.update(mpl.rcParams, {"interactive": interactive})
+    return True
+
+
+_house_style_in_kernels()
+
 #: Axis labels (symbol and unit) of the paper's quantities (:data:`pendulum.labels.AXIS_LABELS`).
 LABELS = AXIS_LABELS
 
@@ -1245,11 +1273,13 @@ class _Pair:
 
 
 #: A wrapped line is also broken before a term that would take it past this many
-#: characters of LaTeX source (a rough measure of its printed width).
-LINE_CHARS = 170
+#: characters of LaTeX source (a rough measure of its printed width). It is the phone's
+#: measure, :data:`PHONE_CHARS`, since every display must fit a 390 px screen.
+LINE_CHARS = 100
 
 #: Without ``wrap``, a sum whose LaTeX is longer than this many characters (about the width
-#: of a 390 px phone's column) is broken before the term that would take a line past it.
+#: of a 390 px phone's column, where the book's stylesheet shows display math at the size
+#: of the text) is broken before the term that would take a line past it.
 PHONE_CHARS = 100
 
 

@@ -27,9 +27,9 @@ Examples
 >>> t = modulation_table(a, b, headers=["numerics", "theory"], fields=["period"],
 ...                      relative_to=a)
 >>> print(t)
-quantity  numerics  theory   theory vs numerics: (theory − numerics)/|numerics|
---------  --------  -------  --------------------------------------------------
-T          314.159  320.571                                             +2.04 %
+quantity  numerics  theory   (theory − numerics)/|numerics|
+--------  --------  -------  ------------------------------
+T          314.159  320.571                         +2.04 %
 """
 
 from __future__ import annotations
@@ -189,7 +189,7 @@ class Table:
         out.append("<tbody>")
         # data-label: the column's header, shown before each cell when a phone stacks the
         # table row by row (book/_ext/static/pendulum-book.css, phone.js).
-        labels = [html.escape(h, quote=True) for h in self.headers]
+        labels = [html.escape(_GREEK_SUB.sub(r"\1\2", h), quote=True) for h in self.headers]
         for r, num in zip(self.rows, self._numeric, strict=True):
             out.append("<tr>")
             for j, (c, is_num) in enumerate(zip(r, num, strict=True)):
@@ -330,9 +330,9 @@ def modulation_table(
         A reference record (or the index of one of ``mods``). Adds one column per other
         record with its relative difference ``(value − reference) / |reference|`` in
         per cent; "—" where a value is missing or the reference is zero. The column's
-        header states that sign convention: ``"theory vs numerics: (theory −
-        numerics)/|numerics|"``, so a negative entry is a value below the reference (for a
-        negative quantity such as ζ_x, one larger in magnitude).
+        header states that sign convention, ``"(theory − numerics)/|numerics|"``, so a
+        negative entry is a value below the reference (for a negative quantity such as
+        ζ_x, one larger in magnitude).
     digits : int, optional
         Significant digits of the values (keyword-only).
 
@@ -394,12 +394,16 @@ def modulation_table(
     if ref is not None:
         ref_header = headers[ref_index] if ref_index is not None else _default_header(ref)
         diffs = [(i, m) for i, m in enumerate(mods) if i != ref_index]
-        # The header states the sign: (value − reference) / |reference|.
-        all_headers += [
-            f"{headers[i]} vs {ref_header}: ({_short(headers[i])} − {_short(ref_header)})"
-            f"/|{_short(ref_header)}|"
-            for i, _ in diffs
-        ]
+
+        # The header states the sign: "(theory − numerics)/|numerics|", with the headers'
+        # names shortened ("numerics (reduced model)" -> "numerics") where that stays unique.
+        def diff_header(other: str, short: bool) -> str:
+            a, b = (_short(other), _short(ref_header)) if short else (other, ref_header)
+            return f"({a} − {b})/|{b}|"
+
+        short = [diff_header(headers[i], True) for i, _ in diffs]
+        short_ok = len(set(short)) == len(short) and not set(short) & set(all_headers)
+        all_headers += short if short_ok else [diff_header(headers[i], False) for i, _ in diffs]
         if len(set(all_headers)) != len(all_headers):
             raise ValueError(f"headers must differ from each other, got {all_headers!r}")
         rel = {i: m.relative_error(ref) for i, m in diffs}

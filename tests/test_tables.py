@@ -132,7 +132,7 @@ def test_relative_differences_by_hand(pair):
     a, b = pair
     t = tables.modulation_table(a, b, headers=["num", "MS"], relative_to=a)
     p = parse(t)
-    assert p.head == ["quantity", "num", "MS", "MS vs num: (MS − num)/|num|"]
+    assert p.head == ["quantity", "num", "MS", "(MS − num)/|num|"]
     for row, field in zip(p.body, MODULATION_FIELDS, strict=True):
         va, vb = getattr(a, field), getattr(b, field)
         if vb is None:
@@ -149,7 +149,7 @@ def test_relative_differences_by_hand(pair):
         p.body
     )
     outside = parse(tables.modulation_table(b, headers=["MS"], relative_to=a, fields=["period"]))
-    assert outside.head == ["quantity", "MS", "MS vs numerics: (MS − numerics)/|numerics|"]
+    assert outside.head == ["quantity", "MS", "(MS − numerics)/|numerics|"]
     assert number(outside.body[0][2]) == pytest.approx((330.7 - 357.0) / 357.0, rel=5e-3)
 
 
