@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from matplotlib.patches import Rectangle as mpl_rect
 
 from .lab import ErrorMap
 from .labels import COMPONENT_COLORS, SOURCE_LABELS
@@ -71,17 +72,28 @@ def error_map(result: ErrorMap, theory: str, ax=None, limit: float = 0.3):
     err = np.ma.masked_invalid(result.errors[theory])
     A, K = np.meshgrid(result.alpha, result.kappa)
     cmap = _diverging()
-    cmap.set_bad("0.85")
+    cmap.set_bad((0, 0, 0, 0))  # no value: the hatched grey background shows through
     from matplotlib.colors import SymLogNorm
+    from matplotlib.patches import Patch
 
+    no_root = {"facecolor": "0.55", "hatch": "////", "edgecolor": "0.3"}
+    ax.set_facecolor(no_root["facecolor"])
+    ax.add_patch(mpl_rect((0, 0), 1, 1, transform=ax.transAxes, zorder=-1, lw=0, **no_root))
     norm = SymLogNorm(linthresh=0.003, linscale=0.5, vmin=-limit, vmax=limit, base=10)
     mesh = ax.pcolormesh(A, K, err, cmap=cmap, norm=norm, shading="nearest")
+    if np.ma.count_masked(err):
+        ax.legend(
+            handles=[Patch(label="no physical root", **no_root)],
+            loc="upper right",
+            frameon=True,
+            framealpha=0.9,
+        )
     ticks = [t for t in (0.003, 0.01, 0.03, 0.1, 0.3) if t <= limit]
     cb = fig.colorbar(mesh, ax=ax, extend="both", ticks=[-t for t in ticks[::-1]] + [0] + ticks)
     cb.set_label(f"relative error in $T$, {SOURCE_LABELS.get(theory, theory)}")
     cb.ax.yaxis.set_major_formatter(_percent())
     if np.nanmin(np.abs(err)) < 0.01 < np.nanmax(np.abs(err)):
-        ax.contour(A, K, np.abs(err.filled(np.nan)), levels=[0.01], colors="k",
+        ax.contour(A, K, _away_from_poles(err), levels=[0.01], colors="k",
                    linewidths=0.6)  # fmt: skip
     for key, ls in (("x", "-"), ("y", "--")):
         d = result.denominators[key]
@@ -94,6 +106,27 @@ def error_map(result: ErrorMap, theory: str, ax=None, limit: float = 0.3):
     return fig, ax
 
 
+def _away_from_poles(err, jump: float = 0.03):
+    """``|err|``, with NaN in every 3×3 neighbourhood that holds errors of both signs
+    beyond ``jump`` (a pole of the theory, where the error jumps through ∞) or a cell
+    without a value: the ±1 % contour then follows the error, not the specks a grid leaves
+    along a pole."""
+    e = np.asarray(err.filled(np.nan), dtype=float)
+    rows, cols = e.shape
+    pad = np.pad(e, 1, constant_values=np.nan)
+    inner = np.pad(np.ones(e.shape, dtype=bool), 1, constant_values=False)
+    offsets = [(i, j) for i in range(3) for j in range(3)]
+    win = np.stack([pad[i : i + rows, j : j + cols] for i, j in offsets])
+    in_grid = np.stack([inner[i : i + rows, j : j + cols] for i, j in offsets])
+    finite = np.isfinite(win)
+    high = np.where(finite, win, -np.inf).max(axis=0)
+    low = np.where(finite, win, np.inf).min(axis=0)
+    missing = (~finite & in_grid).any(axis=0)  # a neighbour in the grid without a value
+    out = np.abs(e)
+    out[((high > jump) & (low < -jump)) | missing] = np.nan
+    return out
+
+
 def _diverging():
     import matplotlib as mpl
 
@@ -103,4 +136,6 @@ def _diverging():
 def _percent():
     from matplotlib.ticker import FuncFormatter
 
-    return FuncFormatter(lambda v, _: f"{100 * v:+g} %" if not math.isclose(v, 0) else "0")
+    return FuncFormatter(
+        lambda v, _: f"{100 * v:+g} %".replace("-", "\u2212") if not math.isclose(v, 0) else "0"
+    )

@@ -262,7 +262,8 @@ def _legend_above(ax, ncols: int = 3, **kwargs):
 
 
 def _label(traj: Trajectory) -> str:
-    return rf"$\kappa={traj.kappa:g}$, $x_0={traj.x0:g}$, $y_0={traj.y0:g}$"
+    # Three significant digits: a fitted κ or a measured amplitude has no more.
+    return rf"$\kappa={traj.kappa:.3g}$, $x_0={traj.x0:.3g}$, $y_0={traj.y0:.3g}$"
 
 
 # ----------------------------------------------------------------- apparatus
@@ -578,7 +579,7 @@ def spectrum(
     ax.set_ylim(floor, 30 * top)
     ax.set_xlabel(LABELS["omega"])
     ax.set_ylabel(LABELS["amplitude"])
-    ax.set_title(_label(traj) + f", record $0\\leq t\\leq{traj.t_max:g}$", loc="left", fontsize=9)
+    ax.set_title(_label(traj) + f", record $0\\leq t\\leq{traj.t_max:.5g}$", loc="left", fontsize=9)
     _legend_below(ax, ncols=3)
     _tidy(ax)
     return fig, ax

@@ -576,6 +576,8 @@ class Explorer:
         )
         ax_sp.set_xlabel("spectrum: angular frequency ω / ω_y", fontsize=_FONT)
         ax_sp.set_ylabel("amplitude", fontsize=_FONT)
+        # Lower centre, in two decades kept free below the spectrum's floor (see the
+        # y limits in the update): the legend covers no line and no part of the floor.
         L["sp_legend"] = ax_sp.legend(
             loc="lower center", fontsize=_FONT - 4, framealpha=0.85, ncol=2
         )
@@ -735,7 +737,7 @@ class Explorer:
                 amax = max(amax, float(np.max(sp.amplitude[m])))
         ax = A["spectrum"]
         ax.set_xlim(lo_w, hi_w)
-        ax.set_ylim(amax * 3e-5, amax * 3)
+        ax.set_ylim(amax * 3e-7, amax * 3)  # the lowest two decades hold the legend
         placed: list[float] = []
         for key, (ln, tx) in L["marks"].items():
             v = getattr(num, key) if num else None
@@ -859,14 +861,16 @@ def readout_html(res: ExplorerResult) -> str:
     if res.trajectory is not None:
         secs = res.seconds(res.t_span)
         span = f"; simulated t = 0 … {res.t_span:.5g}" + (f" ({_fmt(secs)} s)" if secs else "")
+        # The span in units of T as simulated: rounded up, or raised to the spectral
+        # analysis's minimum, it is not always the slider's value.
+        ratio = res.t_span / res.t_reference if res.t_reference else res.inputs["periods"]
         if res.modulated:
             span += (
-                f" = {res.inputs['periods']:g} T, T = {res.t_reference:.4g} "
-                f"(from {html.escape(res.reference)})"
+                f" = {ratio:.3g} T, T = {res.t_reference:.4g} (from {html.escape(res.reference)})"
             )
         else:  # κ = 0: a time unit, not a period
             span += (
-                f" = {res.inputs['periods']:g} τ, τ = {res.t_reference:.4g} "
+                f" = {ratio:.3g} τ, τ = {res.t_reference:.4g} "
                 "(a time unit: no modulation predicted)"
             )
     return (

@@ -29,6 +29,8 @@ Two more keep pages light and figures the same size of type:
   that 10 pt type is 13 px on the screen in every figure, whatever its pixel size
   (a wide figure shrinks to the column). A figure drawn wider than the column links
   to the full-size image (Sphinx's scaled-image link): tap it on a phone.
+- :func:`plain_marks` writes the execution table's ✅ as "✓ ran": without an emoji font
+  (a plain Linux desktop) the emoji is an empty box.
 - :func:`compress_images` re-encodes the built PNGs as 8-bit palette PNGs when that
   saves more than a tenth of the file (line figures: a third of the size, same look).
 """
@@ -71,6 +73,19 @@ def drop_cdn_stylesheets(app, pagename, templatename, context, doctree) -> None:
     body = context.get("body")
     if body:
         context["body"] = CDN_STYLESHEET.sub("", body)
+
+
+#: myst-nb's execution table marks a page with emoji, which render as an empty box
+#: without an emoji font; the check marks of the text fonts say the same.
+EMOJI_MARKS = {"\u2705": "\u2713 ran", "\u274c": "\u2717 failed"}
+
+
+def plain_marks(app, pagename, templatename, context, doctree) -> None:
+    body = context.get("body")
+    if body and any(e in body for e in EMOJI_MARKS):
+        for emoji, mark in EMOJI_MARKS.items():
+            body = body.replace(emoji, mark)
+        context["body"] = body
 
 
 #: The frame image of ``Animation.to_jshtml`` (``<img id="_anim_img<uid>">``), without alt.
@@ -186,6 +201,7 @@ def setup(app):
     app.connect("html-page-context", dedupe_scripts, priority=900)
     app.connect("html-page-context", drop_cdn_stylesheets, priority=900)
     app.connect("html-page-context", drop_idle_widget_manager, priority=900)
+    app.connect("html-page-context", plain_marks, priority=900)
     app.connect("doctree-resolved", animation_alt_text)
     app.connect("doctree-resolved", figure_widths)
     app.connect("build-finished", compress_images)

@@ -2,8 +2,8 @@
 // A table of pendulum.tables, the Explorer's readout or a display equation wider than
 // its column gets the class .is-scrollable: the stylesheet then shows the words
 // "more columns: scroll sideways" above a table, and a shadow at the edge where more
-// lies. On a narrow screen a table of five columns or more that does not fit is stacked
-// row by row instead (.is-stacked; .is-stacked-long, one cell per line, when its headers
+// lies. A table of five columns or more that does not fit its column is stacked row by
+// row instead (.is-stacked; .is-stacked-long, one cell per line, when its headers
 // are long). Re-checked when MathJax has typeset the page, on a
 // resize and when a frame slider changes the readout.
 (function () {
@@ -14,13 +14,12 @@
     return box.scrollWidth > box.clientWidth + 1;
   }
   function mark() {
-    var narrow = window.innerWidth < 600;
     document.querySelectorAll(BOXES).forEach(function (box) {
       var table = box.querySelector("table");
       if (box.classList.contains("pendulum-table") && table) {
         box.classList.remove("is-stacked", "is-stacked-long");
         var cols = table.rows.length ? table.rows[0].cells.length : 0;
-        if (narrow && cols >= 5 && overflows(box)) {
+        if (cols >= 5 && overflows(box)) {
           box.classList.add("is-stacked");
           var heads = table.querySelectorAll("thead th");
           var chars = 0;
@@ -28,6 +27,9 @@
             chars += th.textContent.trim().length;
           });
           if (heads.length && chars / heads.length > 14) box.classList.add("is-stacked-long");
+          table.querySelectorAll("tbody td:not(.num)").forEach(function (td) {
+            td.classList.toggle("pendulum-cell-wide", td.textContent.trim().length > 24);
+          });
         }
       }
       box.classList.toggle("is-scrollable", overflows(box));
