@@ -1600,7 +1600,9 @@ def animation_html(
     with mpl.rc_context(rc), tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp, "animation.html")
         writer = HTMLWriter(fps=1000 / anim._interval, embed_frames=True, default_mode="loop")
-        anim.save(str(path), writer=writer, savefig_kwargs=savefig)
+        # The figure's own dpi: in a kernel the house style sets savefig.dpi to 150, which
+        # would triple the pixels (and the page's weight) of every frame.
+        anim.save(str(path), writer=writer, dpi=anim._fig.dpi, savefig_kwargs=savefig)
         text = path.read_text()
     if alt is None:
         alt = (

@@ -310,6 +310,23 @@ def test_animation_html_is_small(run):
     assert len(html) < 150_000
 
 
+def test_animation_frames_keep_the_figure_dpi_under_the_house_style(run):
+    """In a kernel the house style sets savefig.dpi = 150; the frames stay at the
+    animation's own dpi (80), so its pixel size, not three times the pixels."""
+    import base64
+    import io
+    import re
+
+    from PIL import Image
+
+    with mpl.rc_context({"savefig.dpi": 150}):
+        html = plots.animation_html(run.window(0, 300), n_frames=3)
+    first = re.search(r'frames\[0\] = "data:image/jpeg;base64,([^"]+)"', html).group(1)
+    image = Image.open(io.BytesIO(base64.b64decode(first.replace("\\n", ""))))
+    width, height = 3.7, 4.1  # plots.animation's default figsize, at its dpi=80
+    assert image.size == (round(width * 80), round(height * 80)), image.size
+
+
 # ---------------------------------------------------------------- typeset
 def test_dot_notation_and_typeset():
     import sympy as sp
