@@ -15,7 +15,12 @@ that the book works with no network. Per page they check that
 Each page is also screenshotted whole, scrolled in viewport tiles 1600 px high, at 1280 px
 and at 390 px (a phone) wide: ``_build/screenshots/<width>/<page>-NN.png``. At 390 px no
 element may push the page wider than the screen (wide tables and equations scroll in
-their own box). Look at the tiles: a check cannot tell whether a page teaches.
+their own box), no table and no display equation is cut at the edge of its box without a
+cue (``_static/phone.js`` marks it ``.is-scrollable``; the stylesheet draws an edge shadow
+and, above a table, says "scroll sideways"), a table's key column (the first) stays in
+view when its box is scrolled to the far right, and a figure shown at less than three
+quarters of the width it was drawn for links to its full size (tap to open). Look at the
+tiles: a check cannot tell whether a page teaches.
 
 Environment: ``PENDULUM_BOOK_HTML`` (default ``_build/html``) and
 ``PENDULUM_CHROMIUM`` (default ``/usr/bin/chromium``).
@@ -126,6 +131,8 @@ class PageReport:
     sticky: dict = field(default_factory=dict)  # width -> height of a sticky header
     #: Elements that make the page wider than a 390 px screen.
     phone_overflow: list[str] = field(default_factory=list)
+    #: At 390 px: tables, equations cut without a cue; shrunken figures without a link.
+    phone_cuts: dict = field(default_factory=dict)
 
 
 # Runs in the page once it has loaded: waits for MathJax and images, then reports.
@@ -245,6 +252,7 @@ def visit(browser, server):
             page.wait_for_load_state("networkidle", timeout=30_000)
             page.evaluate(_SETTLE)
             report.phone_overflow = page.evaluate(_OVERFLOW)
+            report.phone_cuts = page.evaluate(_PHONE_CUTS)
             _tiles(page, page_path, width, report)
         finally:
             context.close()
@@ -357,6 +365,66 @@ _OVERFLOW = """
     .map(([el, right]) => `${el.tagName.toLowerCase()}.${String(el.className).trim()
       .split(/\\s+/).join(".")} (right edge ${Math.round(right)} px)`);
   return [`page ${document.documentElement.scrollWidth} px wide`, ...far];
+}
+"""
+
+
+# At 390 px, once the page has settled: what is cut at the edge of its box without a cue.
+_PHONE_CUTS = """
+async () => {
+  window.dispatchEvent(new Event("resize"));  // phone.js re-marks the boxes
+  await new Promise((done) => setTimeout(done, 250));
+  const art = document.querySelector("article.bd-article") || document.body;
+  const visible = (el) => el.getClientRects().length > 0 &&
+    getComputedStyle(el).visibility !== "hidden";
+  const box = (el) => {
+    for (let p = el.parentElement; p && p !== document.body; p = p.parentElement) {
+      if (["auto", "scroll"].includes(getComputedStyle(p).overflowX)) return p;
+    }
+    return null;
+  };
+  const cue = (b) => b && b.classList.contains("is-scrollable") &&
+    getComputedStyle(b).backgroundImage.includes("gradient");
+  const label = (el) => {
+    const t = el.querySelector("caption, th, td, mjx-assistive-mml") || el;
+    return (t.textContent || "").replace(/\\s+/g, " ").trim().slice(0, 70);
+  };
+  const right = (b) => b ? b.getBoundingClientRect().right
+                         : document.documentElement.clientWidth;
+  const out = {tables: [], equations: [], figures: [], scrolling: 0};
+  for (const t of art.querySelectorAll("table")) {
+    if (!visible(t)) continue;
+    const b = box(t);
+    if (t.getBoundingClientRect().right <= right(b) + 1) continue;
+    out.scrolling += 1;
+    if (!cue(b)) { out.tables.push(`"${label(t)}": cut with no scroll cue`); continue; }
+    const before = b.scrollLeft;
+    b.scrollLeft = b.scrollWidth;
+    const br = b.getBoundingClientRect();
+    const lost = [...t.rows].map((r) => r.cells[0]).filter((c) => c).some((c) => {
+      const r = c.getBoundingClientRect();
+      return r.left < br.left - 1 || r.right > br.right + 1;
+    });
+    b.scrollLeft = before;
+    if (lost) out.tables.push(`"${label(t)}": the key column leaves the screen when scrolled`);
+  }
+  for (const m of art.querySelectorAll('mjx-container[display="true"]')) {
+    if (!visible(m)) continue;
+    const fits = m.getBoundingClientRect().right <= right(box(m)) + 1;
+    if (m.scrollWidth <= m.clientWidth + 1 && fits) continue;
+    out.scrolling += 1;
+    if (!cue(m)) out.equations.push(`"${label(m)}": cut with no scroll cue`);
+  }
+  for (const img of art.querySelectorAll("img.pendulum-figure")) {
+    if (!visible(img)) continue;
+    const drawn = parseFloat(img.style.width || img.getAttribute("width") || "0");
+    const shown = img.getBoundingClientRect().width;
+    if (drawn && shown < 0.75 * drawn && !img.closest("a[href]")) {
+      out.figures.push(`${img.getAttribute("src")}: shown at ${Math.round(shown)} of ` +
+        `${drawn} px, no link to the full size`);
+    }
+  }
+  return out;
 }
 """
 
@@ -493,3 +561,21 @@ def test_screenshots_cover_the_whole_page(visit, page_path):
         assert tops[-1] + TILE_HEIGHT >= height, f"the last {height - tops[-1]} px not shot"
         missing = [p.name for _, p in tiles if not p.is_file() or p.stat().st_size == 0]
         assert not missing, f"screenshot tiles not written: {missing}"
+
+
+@pytest.mark.parametrize("page_path", PAGES)
+def test_no_table_cut_without_a_cue_on_a_phone(visit, page_path):
+    cuts = visit(page_path).phone_cuts
+    assert not cuts["tables"], f"at {WIDTHS[1]} px:\n  " + "\n  ".join(cuts["tables"])
+
+
+@pytest.mark.parametrize("page_path", PAGES)
+def test_no_equation_cut_without_a_cue_on_a_phone(visit, page_path):
+    cuts = visit(page_path).phone_cuts
+    assert not cuts["equations"], f"at {WIDTHS[1]} px:\n  " + "\n  ".join(cuts["equations"])
+
+
+@pytest.mark.parametrize("page_path", PAGES)
+def test_shrunken_figures_open_full_size_on_a_phone(visit, page_path):
+    cuts = visit(page_path).phone_cuts
+    assert not cuts["figures"], f"at {WIDTHS[1]} px:\n  " + "\n  ".join(cuts["figures"])
