@@ -184,7 +184,10 @@ class Table:
         if self.caption:
             out.append(f"<caption>{_html_text(self.caption)}</caption>")
         out.append("<thead><tr>")
-        out.extend(f'<th scope="col">{_html_text(h)}</th>' for h in self.headers)
+        # <wbr/> after "/": a narrow column breaks "(a − b)/|b|" there, not inside a word.
+        out.extend(
+            f'<th scope="col">{_html_text(h).replace("/", "/<wbr/>")}</th>' for h in self.headers
+        )
         out.append("</tr></thead>")
         out.append("<tbody>")
         # data-label: the column's header, shown before each cell when a phone stacks the
