@@ -185,9 +185,7 @@ class Table:
             out.append(f"<caption>{_html_text(self.caption)}</caption>")
         out.append("<thead><tr>")
         # <wbr/> after "/": a narrow column breaks "(a − b)/|b|" there, not inside a word.
-        out.extend(
-            f'<th scope="col">{_html_text(h).replace("/", "/<wbr/>")}</th>' for h in self.headers
-        )
+        out.extend(f'<th scope="col">{_header_html(h)}</th>' for h in self.headers)
         out.append("</tr></thead>")
         out.append("<tbody>")
         # data-label: the column's header, shown before each cell when a phone stacks the
@@ -222,6 +220,11 @@ def _html_text(text: str) -> str:
     out = _GREEK_SUB.sub(r"\1<sub>\2</sub>", out)
     out = _MINUS.sub("\\1\u2212", out)
     return out.replace(" ± ", "\u00a0±\u00a0").replace("± ", "±\u00a0")
+
+
+def _header_html(text: str) -> str:
+    """A column header: :func:`_html_text`, with a line-break opportunity after each "/"."""
+    return _html_text(text.replace("/", "/\0")).replace("\0", "<wbr/>")
 
 
 def _html_number(text: str) -> str:

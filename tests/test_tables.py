@@ -265,7 +265,7 @@ def test_generic_table():
     p = parse(t)
     # "ω_y" in a header is typeset with a subscript in HTML (issue 24: no ASCII subscripts).
     assert p.head == ["model", "T (1/ωy)", "drift", "note"]
-    assert "1/ω<sub>y</sub>" in t._repr_html_() and "T (1/ω_y)" in str(t)
+    assert "1/<wbr/>ω<sub>y</sub>" in t._repr_html_() and "T (1/ω_y)" in str(t)
     assert p.body[0] == ["reduced", "703.8", "2.5×10⁻⁹", "—"]
     assert p.body[1][0:2] == ["rod", "3"]
     assert number(p.body[1][2]) == pytest.approx(-1234567.0)
