@@ -150,6 +150,34 @@ STYLE = {
     "mathtext.fontset": "dejavusans",
 }
 
+
+def _house_style_in_kernels() -> bool:
+    """In a Jupyter kernel, make :data:`STYLE` the session's rcParams.
+
+    Every page of the book imports this module, so a figure drawn there with plain
+    pyplot (a quick log-log plot, a student's own figure) has the same fonts, colours
+    and resolution as the course's figures, which draw inside :func:`style` anyway.
+    Outside a kernel (scripts, pytest) nothing changes. Returns True when it applied.
+    """
+    import sys
+
+    if "ipykernel" not in sys.modules:
+        return False
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - ipykernel always brings IPython
+        return False
+    shell = get_ipython()
+    if shell is None or not hasattr(shell, "kernel"):
+        return False
+    interactive = mpl.rcParams["interactive"]
+    mpl.rcParams.update(STYLE)
+    dict.update(mpl.rcParams, {"interactive": interactive})
+    return True
+
+
+_house_style_in_kernels()
+
 #: Axis labels (symbol and unit) of the paper's quantities (:data:`pendulum.labels.AXIS_LABELS`).
 LABELS = AXIS_LABELS
 
@@ -234,7 +262,8 @@ def _legend_above(ax, ncols: int = 3, **kwargs):
 
 
 def _label(traj: Trajectory) -> str:
-    return rf"$\kappa={traj.kappa:g}$, $x_0={traj.x0:g}$, $y_0={traj.y0:g}$"
+    # Three significant digits: a fitted κ or a measured amplitude has no more.
+    return rf"$\kappa={traj.kappa:.3g}$, $x_0={traj.x0:.3g}$, $y_0={traj.y0:.3g}$"
 
 
 # ----------------------------------------------------------------- apparatus
@@ -550,7 +579,7 @@ def spectrum(
     ax.set_ylim(floor, 30 * top)
     ax.set_xlabel(LABELS["omega"])
     ax.set_ylabel(LABELS["amplitude"])
-    ax.set_title(_label(traj) + f", record $0\\leq t\\leq{traj.t_max:g}$", loc="left", fontsize=9)
+    ax.set_title(_label(traj) + f", record $0\\leq t\\leq{traj.t_max:.5g}$", loc="left", fontsize=9)
     _legend_below(ax, ncols=3)
     _tidy(ax)
     return fig, ax
@@ -1245,11 +1274,13 @@ class _Pair:
 
 
 #: A wrapped line is also broken before a term that would take it past this many
-#: characters of LaTeX source (a rough measure of its printed width).
-LINE_CHARS = 170
+#: characters of LaTeX source (a rough measure of its printed width). It is the phone's
+#: measure, :data:`PHONE_CHARS`, since every display must fit a 390 px screen.
+LINE_CHARS = 100
 
 #: Without ``wrap``, a sum whose LaTeX is longer than this many characters (about the width
-#: of a 390 px phone's column) is broken before the term that would take a line past it.
+#: of a 390 px phone's column, where the book's stylesheet shows display math at the size
+#: of the text) is broken before the term that would take a line past it.
 PHONE_CHARS = 100
 
 
@@ -1569,7 +1600,9 @@ def animation_html(
     with mpl.rc_context(rc), tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp, "animation.html")
         writer = HTMLWriter(fps=1000 / anim._interval, embed_frames=True, default_mode="loop")
-        anim.save(str(path), writer=writer, savefig_kwargs=savefig)
+        # The figure's own dpi: in a kernel the house style sets savefig.dpi to 150, which
+        # would triple the pixels (and the page's weight) of every frame.
+        anim.save(str(path), writer=writer, dpi=anim._fig.dpi, savefig_kwargs=savefig)
         text = path.read_text()
     if alt is None:
         alt = (

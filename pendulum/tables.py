@@ -27,9 +27,9 @@ Examples
 >>> t = modulation_table(a, b, headers=["numerics", "theory"], fields=["period"],
 ...                      relative_to=a)
 >>> print(t)
-quantity  numerics  theory   theory vs numerics
---------  --------  -------  ------------------
-T          314.159  320.571             +2.04 %
+quantity  numerics  theory   (theory − numerics)/|numerics|
+--------  --------  -------  ------------------------------
+T          314.159  320.571                         +2.04 %
 """
 
 from __future__ import annotations
@@ -37,6 +37,7 @@ from __future__ import annotations
 import html
 import math
 import numbers
+import re
 from collections.abc import Sequence
 
 from .labels import FIELD_SYMBOLS as _FIELD_SYMBOLS
@@ -183,18 +184,23 @@ class Table:
         if self.caption:
             out.append(f"<caption>{_html_text(self.caption)}</caption>")
         out.append("<thead><tr>")
-        out.extend(f'<th scope="col">{_html_text(h)}</th>' for h in self.headers)
+        # <wbr/> after "/": a narrow column breaks "(a − b)/|b|" there, not inside a word.
+        out.extend(f'<th scope="col">{_header_html(h)}</th>' for h in self.headers)
         out.append("</tr></thead>")
         out.append("<tbody>")
+        # data-label: the column's header, shown before each cell when a phone stacks the
+        # table row by row (book/_ext/static/pendulum-book.css, phone.js).
+        labels = [html.escape(_GREEK_SUB.sub(r"\1\2", h), quote=True) for h in self.headers]
         for r, num in zip(self.rows, self._numeric, strict=True):
             out.append("<tr>")
             for j, (c, is_num) in enumerate(zip(r, num, strict=True)):
+                lab = f' data-label="{labels[j]}"'
                 if j == 0 and self.row_headers:
-                    out.append(f'<th scope="row">{_html_symbol(c)}</th>')
+                    out.append(f'<th scope="row"{lab}>{_html_symbol(c)}</th>')
                 elif is_num:
-                    out.append(f'<td class="num">{_html_number(c)}</td>')
+                    out.append(f'<td class="num"{lab}>{_html_number(c)}</td>')
                 else:
-                    out.append(f"<td>{_html_text(c)}</td>")
+                    out.append(f"<td{lab}>{_html_text(c)}</td>")
             out.append("</tr>")
         out.append("</tbody>")
         out.append("</table>")
@@ -202,8 +208,23 @@ class Table:
         return "".join(out)
 
 
+#: A Greek symbol with an ASCII subscript, "σ_x", "ω_y" (not package names like "t_max").
+_GREEK_SUB = re.compile(r"([α-ωΑ-Ω])_([A-Za-z0-9]{1,3})(?![A-Za-z0-9_])")
+#: A hyphen-minus that is a minus sign: before a digit, at the start or after a space or "(".
+_MINUS = re.compile(r"(^|[\s(\[])-(?=[0-9.])")
+
+
 def _html_text(text: str) -> str:
-    return html.escape(str(text), quote=False)
+    """Escaped text; "σ_x" as σ<sub>x</sub>, a typographic minus, "± 0.1" kept on one line."""
+    out = html.escape(str(text), quote=False)
+    out = _GREEK_SUB.sub(r"\1<sub>\2</sub>", out)
+    out = _MINUS.sub("\\1\u2212", out)
+    return out.replace(" ± ", "\u00a0±\u00a0").replace("± ", "±\u00a0")
+
+
+def _header_html(text: str) -> str:
+    """A column header: :func:`_html_text`, with a line-break opportunity after each "/"."""
+    return _html_text(text.replace("/", "/\0")).replace("\0", "<wbr/>")
 
 
 def _html_number(text: str) -> str:
@@ -278,6 +299,12 @@ def _is_number(value) -> bool:
     return value is None or (isinstance(value, numbers.Real) and not isinstance(value, bool))
 
 
+def _short(header: str) -> str:
+    """A header's name without its qualifiers: "numerics (reduced model)" -> "numerics"."""
+    cut = [k for k in (header.find(","), header.find(" (")) if k > 0]
+    return header[: min(cut)] if cut else header
+
+
 def _default_header(m: Modulation) -> str:
     return _SOURCE_LABELS.get(m.source, m.source)
 
@@ -308,7 +335,10 @@ def modulation_table(
     relative_to : Modulation or int, optional
         A reference record (or the index of one of ``mods``). Adds one column per other
         record with its relative difference ``(value − reference) / |reference|`` in
-        per cent; "—" where a value is missing or the reference is zero.
+        per cent; "—" where a value is missing or the reference is zero. The column's
+        header states that sign convention, ``"(theory − numerics)/|numerics|"``, so a
+        negative entry is a value below the reference (for a negative quantity such as
+        ζ_x, one larger in magnitude).
     digits : int, optional
         Significant digits of the values (keyword-only).
 
@@ -370,7 +400,16 @@ def modulation_table(
     if ref is not None:
         ref_header = headers[ref_index] if ref_index is not None else _default_header(ref)
         diffs = [(i, m) for i, m in enumerate(mods) if i != ref_index]
-        all_headers += [f"{headers[i]} vs {ref_header}" for i, _ in diffs]
+
+        # The header states the sign: "(theory − numerics)/|numerics|", with the headers'
+        # names shortened ("numerics (reduced model)" -> "numerics") where that stays unique.
+        def diff_header(other: str, short: bool) -> str:
+            a, b = (_short(other), _short(ref_header)) if short else (other, ref_header)
+            return f"({a} − {b})/|{b}|"
+
+        short = [diff_header(headers[i], True) for i, _ in diffs]
+        short_ok = len(set(short)) == len(short) and not set(short) & set(all_headers)
+        all_headers += short if short_ok else [diff_header(headers[i], False) for i, _ in diffs]
         if len(set(all_headers)) != len(all_headers):
             raise ValueError(f"headers must differ from each other, got {all_headers!r}")
         rel = {i: m.relative_error(ref) for i, m in diffs}

@@ -132,7 +132,7 @@ def test_relative_differences_by_hand(pair):
     a, b = pair
     t = tables.modulation_table(a, b, headers=["num", "MS"], relative_to=a)
     p = parse(t)
-    assert p.head == ["quantity", "num", "MS", "MS vs num"]
+    assert p.head == ["quantity", "num", "MS", "(MS − num)/|num|"]
     for row, field in zip(p.body, MODULATION_FIELDS, strict=True):
         va, vb = getattr(a, field), getattr(b, field)
         if vb is None:
@@ -149,7 +149,7 @@ def test_relative_differences_by_hand(pair):
         p.body
     )
     outside = parse(tables.modulation_table(b, headers=["MS"], relative_to=a, fields=["period"]))
-    assert outside.head == ["quantity", "MS", "MS vs numerics"]
+    assert outside.head == ["quantity", "MS", "(MS − numerics)/|numerics|"]
     assert number(outside.body[0][2]) == pytest.approx((330.7 - 357.0) / 357.0, rel=5e-3)
 
 
@@ -263,7 +263,9 @@ def test_generic_table():
         caption="Periods",
     )
     p = parse(t)
-    assert p.head == ["model", "T (1/ω_y)", "drift", "note"]
+    # "ω_y" in a header is typeset with a subscript in HTML (issue 24: no ASCII subscripts).
+    assert p.head == ["model", "T (1/ωy)", "drift", "note"]
+    assert "1/<wbr/>ω<sub>y</sub>" in t._repr_html_() and "T (1/ω_y)" in str(t)
     assert p.body[0] == ["reduced", "703.8", "2.5×10⁻⁹", "—"]
     assert p.body[1][0:2] == ["rod", "3"]
     assert number(p.body[1][2]) == pytest.approx(-1234567.0)
