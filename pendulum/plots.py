@@ -64,6 +64,20 @@ from .labels import (
 from .records import Modulation, Trajectory
 
 
+def _kernel_shell():
+    """The IPython shell of a Jupyter kernel this runs in, or None (scripts, pytest)."""
+    import sys
+
+    if "ipykernel" not in sys.modules:
+        return None
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - ipykernel always brings IPython
+        return None
+    shell = get_ipython()
+    return shell if shell is not None and hasattr(shell, "kernel") else None
+
+
 def _show_figures_in_kernels() -> bool:
     """Use the inline backend in a Jupyter kernel, whatever ``MPLBACKEND`` says.
 
@@ -74,16 +88,8 @@ def _show_figures_in_kernels() -> bool:
     a non-interactive one this switches to ``%matplotlib inline``. Outside a kernel
     (scripts, pytest) nothing changes. Returns True when it switched.
     """
-    import sys
-
-    if "ipykernel" not in sys.modules:
-        return False
-    try:
-        from IPython import get_ipython
-    except ImportError:  # pragma: no cover - ipykernel always brings IPython
-        return False
-    shell = get_ipython()
-    if shell is None or not hasattr(shell, "kernel"):
+    shell = _kernel_shell()
+    if shell is None:
         return False
     current = getattr(mpl.rcParams, "_get_backend_or_none", mpl.get_backend)
     backend = str(current() or "").lower()
@@ -159,16 +165,8 @@ def _house_style_in_kernels() -> bool:
     and resolution as the course's figures, which draw inside :func:`style` anyway.
     Outside a kernel (scripts, pytest) nothing changes. Returns True when it applied.
     """
-    import sys
-
-    if "ipykernel" not in sys.modules:
-        return False
-    try:
-        from IPython import get_ipython
-    except ImportError:  # pragma: no cover - ipykernel always brings IPython
-        return False
-    shell = get_ipython()
-    if shell is None or not hasattr(shell, "kernel"):
+    shell = _kernel_shell()
+    if shell is None:
         return False
     interactive = mpl.rcParams["interactive"]
     mpl.rcParams.update(STYLE)
