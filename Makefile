@@ -78,41 +78,14 @@ upgrade:
 	@echo "Upgraded to the newest versions with wheels: run 'make test' and 'make book'"
 	@echo "on the new lock (git diff requirements*.txt) before committing it."
 
-# Cached execution (_config.yml: execute_notebooks: cache, in $(BOOK_CACHE)): a page is
-# executed again only when its code cells changed, or when the package changed: the
-# stamp $(BOOK_CACHE)/pendulum.sha256 holds a hash of pendulum/ (its .py files and data)
-# and pyproject.toml, and a different hash wipes the cache, so every page runs again.
-# `make book-force`, and `make book` under CI (CI set, as .ci/run has it), wipe it first:
-# every page is executed on every CI build.
-BOOK_CACHE := _build/.jupyter_cache
-PACKAGE_HASH = $(shell { find pendulum -type f ! -path '*/__pycache__/*' ! -name '*.pyc' -print0 \
-	| LC_ALL=C sort -z | xargs -0 sha256sum; sha256sum pyproject.toml; } | sha256sum | cut -d' ' -f1)
-BOOK_FORCE ?= $(if $(CI),1,)
-
-# Sphinx itself re-reads only the pages that changed since the last build (incremental);
-# whenever every page is executed (first build, pendulum/ changed, BOOK_FORCE) it
-# rebuilds every page from scratch (--all), so every page shows the new outputs.
-# The pages that need executing run first on every core (scripts/execute_book.py, into
-# the same cache; BOOK_JOBS=1 runs them one at a time), then jupyter-book renders.
-# A build that executed every page records its seconds in _build/book-seconds-full
-# (benchmarks/bench_startup.py compares a cached rebuild with it).
+# Every page is executed on every build (_config.yml: execute_notebooks: force), in a
+# fresh kernel each; any warning or failing cell fails the build. The seconds of the
+# build go to _build/book-seconds-full (benchmarks/bench_startup.py reads them).
 book: $(STAMP)
-	@hash="$(PACKAGE_HASH)"; stamp="$(BOOK_CACHE)/pendulum.sha256"; \
-	if [ -n "$(BOOK_FORCE)" ]; then \
-	  echo "make book: executing every page (BOOK_FORCE=$(BOOK_FORCE))"; rm -rf $(BOOK_CACHE); \
-	elif [ -d $(BOOK_CACHE) ] && [ "$$(cat $$stamp 2>/dev/null)" != "$$hash" ]; then \
-	  echo "make book: pendulum/ changed since the cached run: executing every page"; \
-	  rm -rf $(BOOK_CACHE); \
-	fi; \
-	full=; [ -d $(BOOK_CACHE) ] || full=1; \
-	mkdir -p $(BOOK_CACHE) && echo "$$hash" > $$stamp; \
-	start=$$(date +%s); \
-	$(PY) scripts/execute_book.py && \
-	$(BIN)/jupyter-book build . $${full:+--all} $(JB_FLAGS) || exit $$?; \
-	secs=$$(( $$(date +%s) - start )); \
-	if [ -n "$$full" ]; then how="every page executed"; echo "$$secs full" > _build/book-seconds-full; \
-	else how="cached execution"; fi; \
-	echo "make book: built in $$secs s ($$how)"
+	@start=$$(date +%s); \
+	$(BIN)/jupyter-book build . --all $(JB_FLAGS) || exit $$?; \
+	secs=$$(( $$(date +%s) - start )); mkdir -p _build; echo "$$secs full" > _build/book-seconds-full; \
+	echo "make book: built in $$secs s (every page executed)"
 	@echo
 	@echo "The book is in _build/html/: open _build/html/index.html in a browser,"
 	@echo "or serve it with: $(PY) -m http.server -d _build/html 8000"

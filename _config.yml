@@ -28,11 +28,11 @@ exclude_patterns:
   - "*.egg-info"
 
 execute:
-  # Cached: a page runs again when its code cells change, and every page runs again when
-  # the package's source changes (make book wipes the cache on a new hash of pendulum/;
-  # see the Makefile). CI and `make book-force` execute every page: the book is a test
-  # of the package.
-  execute_notebooks: cache
+  # Every page runs on every build: the book is a test of the package. (Cached execution
+  # keyed on the package's hash was tried for issue 21 and taken back: in cache mode the
+  # executed notebooks in _build/jupyter_execute carry no outputs, which the HTML checks
+  # read; see the closing note.)
+  execute_notebooks: force
   timeout: 600 # seconds per cell
   raise_on_error: true # a failing cell fails the build
   allow_errors: false

@@ -114,7 +114,11 @@ def bench_book() -> None:
     """
     stamp = ROOT / "_build" / "book-seconds-full"
     cache = ROOT / "_build" / ".jupyter_cache"
-    if not stamp.exists() or not cache.is_dir():
+    if not cache.is_dir():
+        print("(4) book rebuild: not measured: the book executes every page on every build")
+        print("    (_config.yml: execute_notebooks: force; cached execution was taken back)")
+        return
+    if not stamp.exists():
         print("(4) book rebuild: skipped (no full build recorded: run make book first)")
         return
     full = float(stamp.read_text().split()[0])
