@@ -22,13 +22,13 @@ from matplotlib.patches import Rectangle as mpl_rect
 from .lab import ErrorMap
 from .lab_result import MeasuredModulation
 from .labels import COMPONENT_COLORS, SOURCE_LABELS
-from .plots import _ax, _styled, _tidy
+from .plots.style import axes_or_new, styled, tidy
 from .records import Trajectory
 
 __all__ = ["envelope", "error_map", "coverage"]
 
 
-@_styled
+@styled
 def envelope(record: Trajectory, measurement: MeasuredModulation, ax=None):
     """Amplitudes of x and y of a measured record (:func:`pendulum.experiment.record`).
 
@@ -38,7 +38,7 @@ def envelope(record: Trajectory, measurement: MeasuredModulation, ax=None):
     """
     from .experiment import amplitude_envelope
 
-    fig, ax = _ax(ax, figsize=(6.0, 3.2))
+    fig, ax = axes_or_new(ax, figsize=(6.0, 3.2))
     omega = measurement.omega_y
     tc, ax_, ay_ = amplitude_envelope(record)
     ts = tc / omega
@@ -54,11 +54,11 @@ def envelope(record: Trajectory, measurement: MeasuredModulation, ax=None):
     ax.set_ylabel("amplitude (units of $l$)")
     ax.set_ylim(0, None)
     ax.legend(loc="lower left", fontsize="small", ncols=2)
-    _tidy(ax)
+    tidy(ax)
     return fig, ax
 
 
-@_styled
+@styled
 def error_map(result: ErrorMap, theory: str, ax=None, limit: float = 0.3):
     """Heat map of ``theory``'s relative error in T over κ × release amplitude.
 
@@ -71,7 +71,7 @@ def error_map(result: ErrorMap, theory: str, ax=None, limit: float = 0.3):
     if theory not in result.errors:
         raise ValueError(f"theory must be one of {', '.join(map(repr, result.errors))}; "
                          f"got {theory!r}")  # fmt: skip
-    fig, ax = _ax(ax, figsize=(5.2, 4.0))
+    fig, ax = axes_or_new(ax, figsize=(5.2, 4.0))
     err = np.ma.masked_invalid(result.errors[theory])
     A, K = np.meshgrid(result.alpha, result.kappa)
     cmap = _diverging()
@@ -144,7 +144,7 @@ def _percent():
     )
 
 
-@_styled
+@styled
 def coverage(result, axes=None):
     """The coverage study (:mod:`pendulum.studies.lab_coverage`): do the error bars cover κ?
 
@@ -191,5 +191,5 @@ def coverage(result, axes=None):
     cb = fig.colorbar(sc, ax=ax_e)
     cb.set_label(r"true $\kappa$")
     for a in axes:
-        _tidy(a)
+        tidy(a)
     return fig, (ax_p, ax_e)

@@ -38,6 +38,10 @@ PAPER = Path(
 ).resolve()
 
 _READS_OUTSIDE: list[str] = []
+
+#: The Python environment running the tests (a venv may sit beside the clone): its own
+#: files (modules, bytecode, data of installed packages) are not data beside the clone.
+_ENVIRONMENT = tuple({Path(p).resolve() for p in (sys.prefix, sys.base_prefix, sys.exec_prefix)})
 _PAPER_READ_ALLOWED = [False]
 
 
@@ -54,6 +58,8 @@ def _audit(event, args):
     except (TypeError, ValueError, OSError):
         return
     if path.is_relative_to(ROOT.parent) and not path.is_relative_to(ROOT):
+        if any(path.is_relative_to(env) for env in _ENVIRONMENT):
+            return
         if _PAPER_READ_ALLOWED[0] and path == PAPER:
             return
         _READS_OUTSIDE.append(str(path))

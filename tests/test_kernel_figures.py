@@ -4,7 +4,7 @@ ipykernel selects its inline backend only when ``MPLBACKEND`` is unset. The Make
 and CI export ``MPLBACKEND=Agg``, and with it every figure cell of the book ran and
 displayed nothing: the built book had no figures and every check passed. Importing
 :mod:`pendulum.plots` in a kernel switches a non-interactive backend to inline
-(``pendulum.plots._show_figures_in_kernels``).
+(``pendulum.plots.style.show_figures_in_kernels``).
 
 These tests execute tiny notebooks in a real kernel with nbclient, as myst-nb does
 when it builds the book, and look for ``image/png`` outputs. The first test is the

@@ -43,8 +43,6 @@ Figure kinds
 
 from __future__ import annotations
 
-import contextlib
-import functools
 import math
 from collections.abc import Iterable, Sequence
 
@@ -52,54 +50,25 @@ import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .labels import (
+from ..labels import (
     AXIS_LABELS,
-    COMPONENT_COLORS,
     FIELD_TEX,
-    GEOMETRY_COLORS,
     PALETTE,
     SOURCE_COLORS,
     SOURCE_LABELS,
 )
-from .records import Modulation, Trajectory
-
-
-def _kernel_shell():
-    """The IPython shell of a Jupyter kernel this runs in, or None (scripts, pytest)."""
-    import sys
-
-    if "ipykernel" not in sys.modules:
-        return None
-    try:
-        from IPython import get_ipython
-    except ImportError:  # pragma: no cover - ipykernel always brings IPython
-        return None
-    shell = get_ipython()
-    return shell if shell is not None and hasattr(shell, "kernel") else None
-
-
-def _show_figures_in_kernels() -> bool:
-    """Use the inline backend in a Jupyter kernel, whatever ``MPLBACKEND`` says.
-
-    ipykernel selects its inline backend only when ``MPLBACKEND`` is unset. With
-    ``MPLBACKEND=Agg`` exported (as CI and many build scripts do) every figure of an
-    executed notebook is drawn and then silently dropped: the built book has no
-    figures. A kernel always wants its figures shown, so in a kernel whose backend is
-    a non-interactive one this switches to ``%matplotlib inline``. Outside a kernel
-    (scripts, pytest) nothing changes. Returns True when it switched.
-    """
-    shell = _kernel_shell()
-    if shell is None:
-        return False
-    current = getattr(mpl.rcParams, "_get_backend_or_none", mpl.get_backend)
-    backend = str(current() or "").lower()
-    if backend not in ("agg", "pdf", "svg", "ps", "cairo", "template"):
-        return False
-    shell.run_line_magic("matplotlib", "inline")
-    return True
-
-
-_show_figures_in_kernels()
+from ..records import Modulation, Trajectory
+from .style import (
+    COLORS,
+    STYLE,
+    axes_or_new,
+    figure,
+    legend_above,
+    legend_below,
+    style,
+    styled,
+    tidy,
+)
 
 __all__ = [
     "PALETTE",
@@ -125,57 +94,6 @@ __all__ = [
     "typeset",
 ]
 
-#: The Okabe–Ito palette, and colours by role: from :mod:`pendulum.labels`, the one table.
-#: The same role has the same colour in every figure.
-COLORS = {**COMPONENT_COLORS, **SOURCE_COLORS, **GEOMETRY_COLORS}
-
-_CYCLE = [PALETTE[k] for k in ("blue", "orange", "green", "vermillion", "purple", "sky", "black")]
-
-#: Shared rcParams of every figure of the course.
-STYLE = {
-    "axes.prop_cycle": mpl.cycler(color=_CYCLE),
-    "axes.grid": True,
-    "axes.spines.top": False,
-    "axes.spines.right": False,
-    "axes.titlesize": 10,
-    "axes.labelsize": 10,
-    "font.size": 10,
-    "grid.alpha": 0.3,
-    "grid.linewidth": 0.6,
-    "legend.fontsize": 8.5,
-    "legend.frameon": False,
-    "lines.linewidth": 1.2,
-    "lines.markersize": 4.5,
-    "xtick.labelsize": 9,
-    "ytick.labelsize": 9,
-    # 150 dpi: crisp on high-density screens; the book shows images at most at the page
-    # width, so a figure 7.5 in wide is downscaled, never blown up.
-    "figure.dpi": 150,
-    "savefig.dpi": 150,
-    "figure.constrained_layout.use": True,
-    "mathtext.fontset": "dejavusans",
-}
-
-
-def _house_style_in_kernels() -> bool:
-    """In a Jupyter kernel, make :data:`STYLE` the session's rcParams.
-
-    Every page of the book imports this module, so a figure drawn there with plain
-    pyplot (a quick log-log plot, a student's own figure) has the same fonts, colours
-    and resolution as the course's figures, which draw inside :func:`style` anyway.
-    Outside a kernel (scripts, pytest) nothing changes. Returns True when it applied.
-    """
-    shell = _kernel_shell()
-    if shell is None:
-        return False
-    interactive = mpl.rcParams["interactive"]
-    mpl.rcParams.update(STYLE)
-    dict.update(mpl.rcParams, {"interactive": interactive})
-    return True
-
-
-_house_style_in_kernels()
-
 #: Axis labels (symbol and unit) of the paper's quantities (:data:`pendulum.labels.AXIS_LABELS`).
 LABELS = AXIS_LABELS
 
@@ -186,86 +104,13 @@ _SOURCE_LABEL = SOURCE_LABELS
 _MARKERS = {"multiscale": "-", "slowflow": "--", "experiment": ":"}
 
 
-@contextlib.contextmanager
-def style():
-    """Apply the course's :data:`STYLE` inside a ``with`` block.
-
-    On leaving, every rcParam is restored except ``interactive``: the first
-    figure of a Jupyter session activates the inline backend, which turns
-    interactive mode on; restoring it would stop later figures from being
-    shown.
-    """
-    keep = {}
-    try:
-        with mpl.rc_context(STYLE):
-            try:
-                yield
-            finally:
-                keep = {"interactive": mpl.rcParams["interactive"]}
-    finally:
-        dict.update(mpl.rcParams, keep)
-
-
-def _styled(fn):
-    @functools.wraps(fn)
-    def wrapper(*args, **kwargs):
-        with style():
-            return fn(*args, **kwargs)
-
-    return wrapper
-
-
-def _ax(ax, figsize=(5.0, 3.2)):
-    if ax is None:
-        fig, ax = plt.subplots(figsize=figsize)
-        return fig, ax
-    return ax.figure, ax
-
-
-def _tidy(ax):
-    """Apply the style to axes made outside :func:`style`."""
-    ax.grid(True, alpha=STYLE["grid.alpha"], linewidth=STYLE["grid.linewidth"])
-    for side in ("top", "right"):
-        ax.spines[side].set_visible(False)
-
-
-@_styled
-def figure(nrows: int = 1, ncols: int = 1, figsize=None, **kwargs):
-    """An empty styled figure with a grid of axes (``plt.subplots``).
-
-    Returns
-    -------
-    fig, axes
-    """
-    if figsize is None:
-        figsize = (min(3.2 * ncols + 0.6, 9.5), 2.9 * nrows + 0.3)
-    fig, axes = plt.subplots(nrows, ncols, figsize=figsize, **kwargs)
-    return fig, axes
-
-
-def _legend_below(ax, ncols: int = 2, **kwargs):
-    """A legend under the axes, below the tick labels and the x label, clear of the data."""
-    from matplotlib.transforms import offset_copy
-
-    below = offset_copy(ax.transAxes, fig=ax.figure, y=-34, units="points")
-    kwargs.setdefault("fontsize", 7.5)
-    return ax.legend(
-        loc="upper center", bbox_to_anchor=(0.5, 0.0), bbox_transform=below, ncols=ncols, **kwargs
-    )
-
-
-def _legend_above(ax, ncols: int = 3, **kwargs):
-    """A legend above the axes, right-aligned, clear of the data."""
-    return ax.legend(loc="lower right", bbox_to_anchor=(1.0, 1.0), ncols=ncols, **kwargs)
-
-
 def _label(traj: Trajectory) -> str:
     # Three significant digits: a fitted κ or a measured amplitude has no more.
     return rf"$\kappa={traj.kappa:.3g}$, $x_0={traj.x0:.3g}$, $y_0={traj.y0:.3g}$"
 
 
 # ----------------------------------------------------------------- apparatus
-@_styled
+@styled
 def apparatus(axes=None, x: float = 0.35, y: float = 0.5, X: float = 0.3):
     """A schematic of the apparatus and its coordinates (``fig:coordinates``).
 
@@ -337,7 +182,7 @@ def apparatus(axes=None, x: float = 0.35, y: float = 0.5, X: float = 0.3):
 
 
 # --------------------------------------------------------------- time series
-@_styled
+@styled
 def time_series(
     traj: Trajectory,
     components: Sequence[str] = ("x", "y"),
@@ -385,15 +230,15 @@ def time_series(
             for k in range(int(rec.t[0] // period) + 1, int(rec.t[-1] // period) + 1):
                 ax.axvline(k * period, color=PALETTE["black"], lw=0.8, ls=":")
             ax.plot([], [], color=PALETTE["black"], lw=0.8, ls=":", label=r"multiples of $T$")
-        _legend_above(ax)
-        _tidy(ax)
+        legend_above(ax)
+        tidy(ax)
     axes[-1].set_xlabel(LABELS["t"])
     axes[0].set_title(_label(traj), loc="left", fontsize=9)
     return fig, axes
 
 
 # ---------------------------------------------------------------- trajectory
-@_styled
+@styled
 def trajectory(
     traj: Trajectory,
     ax=None,
@@ -429,7 +274,7 @@ def trajectory(
     -------
     fig, ax
     """
-    fig, ax = _ax(ax, figsize=(3.6, 3.6))
+    fig, ax = axes_or_new(ax, figsize=(3.6, 3.6))
     rec = traj if t_range is None else traj.window(*t_range)
     if label is None:
         label = f"{traj.model} model"
@@ -463,9 +308,9 @@ def trajectory(
     ax.set_xlabel(LABELS["x"])
     ax.set_ylabel(LABELS["y"])
     ax.set_title(title if title is not None else _label(traj), fontsize=9)
-    leg = _legend_below(ax)
+    leg = legend_below(ax)
     leg.legend_handles[0].set_linewidth(1.5)  # a thin path would vanish in the legend
-    _tidy(ax)
+    tidy(ax)
     return fig, ax
 
 
@@ -478,7 +323,7 @@ def _theories(theory) -> list[Modulation]:
     return list(theory)
 
 
-@_styled
+@styled
 def spectrum(
     traj: Trajectory,
     ax=None,
@@ -519,9 +364,9 @@ def spectrum(
     -------
     fig, ax
     """
-    from .spectral import spectrum as _fft
+    from ..spectral import spectrum as _fft
 
-    fig, ax = _ax(ax, figsize=(5.6, 3.4))
+    fig, ax = axes_or_new(ax, figsize=(5.6, 3.4))
     styles = {"x": "-", "y": "--"}
     for comp in components:
         sp = _fft(traj, comp, pad=pad)
@@ -578,8 +423,8 @@ def spectrum(
     ax.set_xlabel(LABELS["omega"])
     ax.set_ylabel(LABELS["amplitude"])
     ax.set_title(_label(traj) + f", record $0\\leq t\\leq{traj.t_max:.5g}$", loc="left", fontsize=9)
-    _legend_below(ax, ncols=3)
-    _tidy(ax)
+    legend_below(ax, ncols=3)
+    tidy(ax)
     return fig, ax
 
 
@@ -628,7 +473,7 @@ def _label_lines(ax, mod: Modulation, components):
 
 
 # ---------------------------------------------------------------- comparison
-@_styled
+@styled
 def comparison(
     numerical: Trajectory,
     analytical: Trajectory,
@@ -721,7 +566,7 @@ def comparison(
 
 
 # ----------------------------------------------------------------- evolution
-@_styled
+@styled
 def evolution(
     traj: Trajectory,
     snapshots,
@@ -832,7 +677,7 @@ def evolution(
         ax.set_xlim(-lim, lim)
         ax.set_ylim(-lim, lim)
         ax.set_aspect("equal")
-        _tidy(ax)
+        tidy(ax)
     for ax in axes[n:]:
         ax.set_visible(False)
     for ax in axes[:n][-ncols:]:
@@ -858,7 +703,7 @@ def evolution(
 
 
 # -------------------------------------------------------------------- energy
-@_styled
+@styled
 def energy(
     trajs: Trajectory | Sequence[Trajectory],
     ax=None,
@@ -893,7 +738,7 @@ def energy(
     -------
     fig, ax
     """
-    fig, ax = _ax(ax, figsize=(5.6, 2.8))
+    fig, ax = axes_or_new(ax, figsize=(5.6, 2.8))
     if isinstance(trajs, Trajectory):
         trajs = [trajs]
     if labels is None:
@@ -920,12 +765,12 @@ def energy(
         ax.axhline(eps, color=PALETTE["black"], ls=":", lw=0.8, label="machine epsilon")
         ax.set_ylabel(r"$|E(t)-E(0)|\,/\,E(0)$")
         ax.set_ylim(eps / 10, None)
-    _legend_below(ax)
-    _tidy(ax)
+    legend_below(ax)
+    tidy(ax)
     return fig, ax
 
 
-@_styled
+@styled
 def deviation(
     reference: Trajectory,
     other: Trajectory,
@@ -949,7 +794,7 @@ def deviation(
         raise ValueError("reference and other must be sampled on the same time grid")
     if not decades > 0:
         raise ValueError(f"decades must be a positive number; got {decades!r}")
-    fig, ax = _ax(ax, figsize=(5.6, 2.8))
+    fig, ax = axes_or_new(ax, figsize=(5.6, 2.8))
     d = np.hypot(other.x - reference.x, other.y - reference.y)
     r0 = math.hypot(reference.x0, reference.y0)
     rel = np.maximum(d / r0, 1e-16)
@@ -965,13 +810,13 @@ def deviation(
     ax.set_xlabel(LABELS["t"])
     ax.set_ylabel(r"$|\mathbf{r}_2-\mathbf{r}_1|\,/\,r_0$")
     ax.set_title(_label(reference), loc="left", fontsize=9)
-    _legend_below(ax)
-    _tidy(ax)
+    legend_below(ax)
+    tidy(ax)
     return fig, ax
 
 
 # -------------------------------------------------------------------- sweeps
-@_styled
+@styled
 def sweep(
     table,
     quantity: str,
@@ -1009,7 +854,7 @@ def sweep(
     -------
     fig, ax
     """
-    fig, ax = _ax(ax, figsize=(4.6, 3.2))
+    fig, ax = axes_or_new(ax, figsize=(4.6, 3.2))
     sources = table.sources if sources is None else sources
     curves = curves or {}
     x = table.values
@@ -1058,11 +903,11 @@ def sweep(
     ax.set_xlabel(LABELS.get(table.parameter, table.parameter))
     ax.set_ylabel(ylabel)
     ax.legend(loc="best")
-    _tidy(ax)
+    tidy(ax)
     return fig, ax
 
 
-@_styled
+@styled
 def sweep_panels(
     table,
     quantities: Sequence[str] = ("zeta_x", "sigma_x", "sigma_x_side", "delta_sigma"),
@@ -1122,7 +967,7 @@ def _tex(name: str) -> str:
     return {"kappa": r"\kappa", "x0": "x_0", "y0": "y_0"}.get(name, name)
 
 
-@_styled
+@styled
 def curves(
     x,
     measured: dict | None = None,
@@ -1166,7 +1011,7 @@ def curves(
     """
     if not xlabel or not ylabel:
         raise ValueError("xlabel and ylabel must name the quantity and its unit")
-    fig, ax = _ax(ax, figsize=(4.8, 3.3))
+    fig, ax = axes_or_new(ax, figsize=(4.8, 3.3))
     x = np.asarray(x, dtype=float)
     marks = ["o", "s", "^", "D", "v"]
     lines = ["-", "--", "-.", ":"]
@@ -1188,7 +1033,7 @@ def curves(
     if title:
         ax.set_title(title)
     ax.legend(loc="best")
-    _tidy(ax)
+    tidy(ax)
     return fig, ax
 
 
@@ -1368,7 +1213,7 @@ def typeset(items, names=None, wrap: int | None = None, dots: bool = True, hangi
 
 
 # ------------------------------------------------------------ phase portrait
-@_styled
+@styled
 def phase_portrait(
     kappas: Sequence[float] = (0.01, 0.001, 0.0),
     x0: float = 0.1,
@@ -1401,7 +1246,7 @@ def phase_portrait(
     -------
     fig, axes
     """
-    from .theory import slowflow_portrait as sp_
+    from ..theory import slowflow_portrait as sp_
 
     kappas = list(kappas)
     if not 1 <= len(kappas) <= 4:
@@ -1454,7 +1299,7 @@ def phase_portrait(
         ax.set_xticks([-math.pi, 0, math.pi], [r"$-\pi$", "0", r"$\pi$"])
         ax.set_xlabel(r"$\psi = 2(\arg B - \arg A)$")
         ax.set_title(rf"$\kappa = {por.kappa:g}$, $\mu = {por.mu:.3g}$", fontsize=9)
-        _tidy(ax)
+        tidy(ax)
     axes[0].set_ylabel(r"$P = |A|^2 / N$")
     handles = {}
     for ax in axes:
@@ -1517,7 +1362,7 @@ def animation(
         ax.set_aspect("equal")
         ax.set_xlabel(LABELS["x"])
         ax.set_ylabel(LABELS["y"])
-        _tidy(ax)
+        tidy(ax)
         # the faint pattern opaque, light and without antialiasing: each pixel is background
         # or pattern, which keeps the frames small (see evolution)
         light = 1 - 0.55 * (1 - np.array(mpl.colors.to_rgb(COLORS["pattern"])))
