@@ -66,7 +66,9 @@ def test_options_are_keyword_only(modname):
             pytest.skip(f"{modname} needs {exc.name}")
         raise
     offenders = {
-        name: opts for name, func in _public_functions(module) if (opts := _positional_options(func))
+        name: opts
+        for name, func in _public_functions(module)
+        if (opts := _positional_options(func))
     }
     assert not offenders, (
         f"{modname}: options that can be passed by position (put them after a '*'): {offenders}"
