@@ -28,6 +28,7 @@ root search). They are never taken from the package function an exercise asks fo
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 from .kinds import Wrong
@@ -89,17 +90,36 @@ class Exercise:
 
     The check (``checker``: ``checker(answer)`` returns None or raises
     :class:`~pendulum.exercises.kinds.Wrong`), a right answer (``solution``; a callable
-    ``solution()`` is called first) and the likely wrong answers (``mistakes``, each
-    ``(answer, words the message must contain)``) are constructor arguments kept private as
-    ``_checker``, ``_solution`` and ``_mistakes``: the tests and the instructors read them,
-    the repr does not show them.
+    ``solution()`` is called first) and the likely wrong answers the tests try
+    (``mistakes``) are constructor arguments kept private as ``_checker``, ``_solution`` and
+    ``_mistakes``: the tests and the instructors read them, the repr does not show them.
+    Each of ``mistakes`` is a :class:`~pendulum.exercises.kinds.Mistake` the checker holds
+    (the same object, so that the mistake is stated once), a wrong letter of a
+    multiple-choice exercise (its note is the message), or an ``(answer, words the message
+    must contain)`` pair for a message the check composes itself; ``_mistakes`` holds them
+    all as ``(answer, words)`` pairs (:meth:`~pendulum.exercises.kinds.Mistake` answers
+    made into what a student would pass by the checker's ``example``).
     """
 
-    __slots__ = ("id", "chapter", "level", "kind", "title", "reread", "where", "label",
-                 "minutes", "catches", "_checker", "_solution", "_mistakes")  # fmt: skip
+    __slots__ = (
+        "id",
+        "chapter",
+        "level",
+        "kind",
+        "title",
+        "reread",
+        "where",
+        "label",
+        "minutes",
+        "catches",
+        "_checker",
+        "_solution",
+        "_mistakes",
+    )
 
     def __init__(
         self,
+        *,
         id: str,
         chapter: int,
         level: str,
@@ -112,7 +132,7 @@ class Exercise:
         minutes: int = 10,
         catches: str = "",
         solution: Any = None,
-        mistakes: tuple = (),
+        mistakes: Sequence = (),
     ):
         assert level in LEVELS, level
         assert kind in KINDS, kind
@@ -120,7 +140,8 @@ class Exercise:
         self.id, self.chapter, self.level, self.kind, self.title = id, chapter, level, kind, title
         self.reread, self.where, self.label = reread, where, label
         self.minutes, self.catches = minutes, catches
-        self._checker, self._solution, self._mistakes = checker, solution, tuple(mistakes)
+        self._checker, self._solution = checker, solution
+        self._mistakes = tuple(checker.example(m) for m in mistakes)
 
     @property
     def number(self) -> int:

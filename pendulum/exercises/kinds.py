@@ -21,7 +21,7 @@ import traceback
 from collections.abc import Callable, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -33,6 +33,19 @@ class Wrong(Exception):
     """A wrong answer; the message is for the student."""
 
 
+class Mistake(NamedTuple):
+    """A likely wrong answer and the message that names it, stated once.
+
+    A checker's ``mistakes`` hold them (``answer``: a value, a function, an expression's
+    text); an :class:`~pendulum.exercises.Exercise` lists the same objects as the mistakes
+    its tests try (:meth:`_Checker.example` turns one into an answer a student could give).
+    A plain ``(answer, message)`` pair works wherever a Mistake does.
+    """
+
+    answer: Any
+    message: str
+
+
 class _Checker:
     """Checkers show what they expect, never the reference itself (``exercises.get`` shows
     an Exercise, and a student may print it)."""
@@ -41,6 +54,10 @@ class _Checker:
         what = getattr(self, "what", "")
         name = type(self).__name__
         return f"<{name} check: {what}>" if what else f"<{name} check>"
+
+    def example(self, mistake) -> tuple[Any, str]:
+        """``mistake`` as the tests try it: ``(an answer a student could give, its message)``."""
+        return mistake
 
 
 def describe(obj) -> str:
@@ -224,6 +241,12 @@ class Choice(_Checker):
         if key != self.correct:
             raise Wrong(f"not option {key}: {self.notes[key]}")
 
+    def example(self, mistake) -> tuple[Any, str]:
+        """A wrong letter (``"B"``) and its note."""
+        if isinstance(mistake, str):
+            return Mistake(mistake, self.notes[mistake])
+        return mistake
+
 
 # --------------------------------------------------------- SymPy expressions
 def _plain(expr, allowed: Sequence[str], what: str):
@@ -365,6 +388,14 @@ class Symbolic(_Checker):
         if self.equation:
             return _same_equation(expr, ref, self.names, self.state)
         return _numerically_equal(expr, ref, self.names) and sp.simplify(expr - ref) == 0
+
+    def example(self, mistake) -> tuple[Any, str]:
+        """A Mistake whose answer is an expression's text, as the SymPy expression a student
+        would pass (built when the test calls it: SymPy is imported only then)."""
+        if isinstance(mistake, Mistake) and isinstance(mistake.answer, str):
+            text = mistake.answer
+            return (lambda: self._sym(text)), mistake.message
+        return mistake
 
     def __call__(self, answer):
         expr = _plain(answer, self.names, self.what)
