@@ -7,12 +7,13 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from . import Exercise
 from .common import AU, CH, CODE, FY, HS, MC, NB, NUM, STORED
+from .exercise import Exercise
 from .kinds import Choice, Function, Mistake, Numeric
 
 
 def exercises() -> list[Exercise]:
+    """Chapter 1's exercises, in its pages and in its exercise notebook."""
     d_omega = 1.01 - 1.0
     beat = 2 * math.pi / d_omega
     T = STORED["T_0.02_0.05_0.1"]

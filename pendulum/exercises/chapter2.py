@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import Exercise
 from .common import AU, CH, CODE, FY, HS, MC, NB, NUM, SYM, G, sym
+from .exercise import Exercise
 from .kinds import Choice, Function, Mistake, Numeric, Symbolic
 
 
 def exercises() -> list[Exercise]:
+    """Chapter 2's exercises, in its pages and in its exercise notebook."""
     k = 0.5 / 0.01
     kappa = 0.1 * G / (k * 1.0)
     rig_kappa = 0.25 * G / (300.0 * 0.80)

@@ -8,12 +8,13 @@ from __future__ import annotations
 
 import math
 
-from . import Exercise
 from .common import AU, CH, CODE, FY, HS, MC, NB, NUM, STORED, SYM, G, named
+from .exercise import Exercise
 from .kinds import Choice, Mistake, Numeric, Symbolic
 
 
 def exercises() -> list[Exercise]:
+    """Chapter 3's exercises, in its pages and in its exercise notebook."""
     kappa, x_amp = 0.01, 0.10  # m
     X_mm = kappa * x_amp / (1 - kappa) * 1000
 
@@ -216,6 +217,14 @@ def exercises() -> list[Exercise]:
 
 
 def derivations() -> list[Exercise]:
+    """The shown derivations of chapter 3, checked in the page before the notebook.
+
+    Each asks for one step of a derivation the chapter shows. The references are closed
+    forms typed from the by-hand derivation; ``tests/test_exercises.py`` checks each against
+    the package's step functions (:mod:`pendulum.theory.normal_modes`,
+    ``multiscale_derivation``, ``slowflow_derivation``) and against a second route (the
+    exact root, a root search).
+    """
 
     # likely mistakes: each stated once, named by the check and tried by the tests
     # 3.4

@@ -6,12 +6,13 @@ import math
 
 import numpy as np
 
-from . import Exercise
 from .common import AU, CH, CODE, FY, HS, MC, NB, NUM, G
+from .exercise import Exercise
 from .kinds import Choice, Function, Mistake, Numeric
 
 
 def exercises() -> list[Exercise]:
+    """Chapter 4's exercises, in its pages and in its exercise notebook."""
     T = 408.0
     swings, seconds = 2 * T / (2 * math.pi), 2 * T / math.sqrt(G)
 

@@ -10,12 +10,13 @@ import math
 
 import numpy as np
 
-from . import Exercise
 from .common import ABK, AU, CH, CODE, FY, HS, MC, NB, NUM, STORED, SYM, named, sym
+from .exercise import Exercise
 from .kinds import Choice, Custom, Function, Mistake, Numeric, Property, Symbolic, describe
 
 
 def exercises() -> list[Exercise]:
+    """Chapter 5's exercises, in its pages and in its exercise notebook."""
     T = STORED["T_paper_0.01_0.04_0.08"]
     root = STORED["root_0.01_0.04_0.08"]
     others = STORED["other_roots_0.01_0.04_0.08"]
@@ -408,6 +409,14 @@ _ORDERING_SECTION = (
 
 
 def derivations() -> list[Exercise]:
+    """The shown derivations of chapter 5, checked in the page before the notebook.
+
+    Each asks for one step of a derivation the chapter shows. The references are closed
+    forms typed from the by-hand derivation; ``tests/test_exercises.py`` checks each against
+    the package's step functions (:mod:`pendulum.theory.normal_modes`,
+    ``multiscale_derivation``, ``slowflow_derivation``) and against a second route (the
+    exact root, a root search).
+    """
     a_pole = math.sqrt(4 * 0.01 / 7)  # 2 b^2 - a^2 - 4 kappa = 0 on b = 2a, kappa = 0.01
 
     # likely mistakes: each stated once, named by the check and tried by the tests

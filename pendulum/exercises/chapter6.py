@@ -6,12 +6,13 @@ import math
 
 import numpy as np
 
-from . import Exercise
 from .common import AU, CH, CODE, FY, HS, MC, NB, NUM, STORED, G
+from .exercise import Exercise
 from .kinds import Choice, Mistake, Numeric
 
 
 def exercises() -> list[Exercise]:
+    """Chapter 6's exercises, in its pages and in its exercise notebook."""
     ds = STORED["ds_0.05125_0.03_0.06"]
     T_s = math.pi / ds / math.sqrt(G)
     sweep = STORED["ds_alpha_sweep"]

@@ -9,12 +9,13 @@ from __future__ import annotations
 import math
 from types import SimpleNamespace
 
-from . import Exercise
 from .common import AU, CH, CODE, FY, HS, MC, NB, NUM, PN, STORED, SYM, G, named, sym
+from .exercise import Exercise
 from .kinds import Choice, Custom, Function, Mistake, Numeric, Symbolic
 
 
 def exercises() -> list[Exercise]:
+    """Chapter 7's exercises, in its pages and in its exercise notebook."""
     T_short = STORED["T_s_short_rig"]
     T_rig = STORED["T_s_rig"]
     alpha = STORED["alpha_2000"]
@@ -323,6 +324,14 @@ def exercises() -> list[Exercise]:
 
 
 def derivations() -> list[Exercise]:
+    """The shown derivations of chapter 7, checked in the page before the notebook.
+
+    Each asks for one step of a derivation the chapter shows. The references are closed
+    forms typed from the by-hand derivation; ``tests/test_exercises.py`` checks each against
+    the package's step functions (:mod:`pendulum.theory.normal_modes`,
+    ``multiscale_derivation``, ``slowflow_derivation``) and against a second route (the
+    exact root, a root search).
+    """
 
     # likely mistakes: each stated once, named by the check and tried by the tests
     # 7.4

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import math
 
-from . import Exercise
 from .common import AU, CH, FY, HS, MC, NB, NUM, STORED, G
+from .exercise import Exercise
 from .kinds import Choice, Mistake, Numeric
 
 
 def exercises() -> list[Exercise]:
+    """Chapter 8's exercises, in its pages and in its exercise notebook."""
     T_s = 135.1 * math.sqrt(1.00 / G)
     omega = math.sqrt(G / 1.00)
     half = math.log(2) / (3e-4 * omega)

@@ -180,15 +180,16 @@ FACTORS = (
 class Numeric(_Checker):
     """A number (or a fixed-shape array) with a relative tolerance.
 
-    ``mistakes`` are ``(value, message)`` pairs, matched within ``mistake_rtol``; a NaN in a
-    mistake value matches anything in that component. ``sort=True`` compares sorted values.
+    ``mistakes`` are :class:`Mistake` ``(value, message)``, matched within ``mistake_rtol``;
+    a NaN in a mistake value matches anything in that component. ``sort=True`` compares
+    sorted values.
     """
 
     value: Any
     rtol: float
     what: str
     atol: float = 0.0
-    mistakes: Sequence[tuple[Any, str]] = ()
+    mistakes: Sequence[Mistake] = ()
     mistake_rtol: float | None = None
     sort: bool = False
 
@@ -364,10 +365,10 @@ class Symbolic(_Checker):
     ``names`` are the symbols (and functions of t, whose derivatives are named
     ``f_d1``, ``f_d2``) the expression may use; they are matched by name, so any
     assumptions (``positive=True``) are fine. A truncated series may keep its ``O(…)``.
-    ``mistakes`` are ``(expression, message)``. For ``equation=True`` the answer is an
-    equation of motion (an expression equal to zero, or an ``sp.Eq``) in the ``state``
-    symbols: any form with the same solution for the highest derivative passes
-    (:func:`_same_equation`).
+    ``mistakes`` are :class:`Mistake` ``(expression's text, message)``. For
+    ``equation=True`` the answer is an equation of motion (an expression equal to zero,
+    or an ``sp.Eq``) in the ``state`` symbols: any form with the same solution for the
+    highest derivative passes (:func:`_same_equation`).
     """
 
     reference: str
@@ -375,7 +376,7 @@ class Symbolic(_Checker):
     what: str
     equation: bool = False
     state: Sequence[str] = ()
-    mistakes: Sequence[tuple[str, str]] = ()
+    mistakes: Sequence[Mistake] = ()
 
     def _sym(self, text: str):
         import sympy as sp
@@ -482,9 +483,10 @@ class Function(_Checker):
 
     ``cases`` is a callable returning a list of ``(args, kwargs)``; ``reference(*args,
     **kwargs)`` is an independent implementation (a closed form). ``mistakes`` are
-    ``(mistaken_function, message)``: if the answer agrees with one on every case, its
-    message is given. The result must have the reference's shape (and be a NumPy array if
-    ``array``). Each call is stopped after ``time_limit`` seconds (:func:`time_limit`).
+    :class:`Mistake` ``(mistaken_function, message)``: if the answer agrees with one on
+    every case, its message is given. The result must have the reference's shape (and be
+    a NumPy array if ``array``). Each call is stopped after ``time_limit`` seconds
+    (:func:`time_limit`).
     """
 
     reference: Callable
@@ -492,7 +494,7 @@ class Function(_Checker):
     what: str
     rtol: float = 1e-9
     atol: float = 0.0
-    mistakes: Sequence[tuple[Callable, str]] = ()
+    mistakes: Sequence[Mistake] = ()
     compare: Callable | None = None  # (result, expected) -> bool, instead of allclose
     array: bool = False  # the result must be a NumPy array (the next cell computes with it)
     time_limit: float = TIME_LIMIT  # seconds per test case
