@@ -12,7 +12,17 @@ import numpy as np
 
 from .common import ABK, AU, CH, CODE, FY, HS, MC, NB, NUM, STORED, SYM, named, sym
 from .exercise import Exercise
-from .kinds import Choice, Custom, Function, Mistake, Numeric, Property, Symbolic, describe
+from .kinds import (
+    Choice,
+    Custom,
+    Function,
+    Mistake,
+    Numeric,
+    Property,
+    Symbolic,
+    as_numbers,
+    describe,
+)
 
 
 def exercises() -> list[Exercise]:
@@ -109,8 +119,6 @@ def exercises() -> list[Exercise]:
                 f"table[{lists[0]!r}] is {describe(table[lists[0]])}; the next cells divide "
                 "the columns, so every value must be a NumPy array (np.asarray)."
             )
-        from .kinds import as_numbers
-
         kap = as_numbers(table["kappa"], (2,), "two values of kappa, 0.01 and 0.05")
         if not np.allclose(kap, [0.01, 0.05]):
             return "call period_table([0.01, 0.05], X0, Y0) for this check."

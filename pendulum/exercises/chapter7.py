@@ -11,7 +11,7 @@ from types import SimpleNamespace
 
 from .common import AU, CH, CODE, FY, HS, MC, NB, NUM, PN, STORED, SYM, G, named, sym
 from .exercise import Exercise
-from .kinds import Choice, Custom, Function, Mistake, Numeric, Symbolic
+from .kinds import Choice, Custom, Function, Mistake, Numeric, Symbolic, as_numbers
 
 
 def exercises() -> list[Exercise]:
@@ -60,8 +60,6 @@ def exercises() -> list[Exercise]:
         keys = ("paper", "slowflow")
         if not isinstance(th, dict) or set(th) != set(keys):
             return "expected a dict with the keys 'paper' and 'slowflow'."
-        from .kinds import as_numbers
-
         vals = [float(as_numbers(th[k], (), f"th[{k!r}], a period in seconds")) for k in keys]
         refs = (STORED["T_s_paper_apparatus7"], STORED["T_s_slowflow_apparatus7"])
         if all(abs(v / r - 1) < 2e-3 for v, r in zip(vals, refs, strict=True)):
