@@ -1,6 +1,7 @@
 # Nonlinear coupling in an asymmetric pendulum: build, test and check the course.
 #
-#   make book        build the book into _build/html (makes .venv on first use)
+#   make book        build the book into _build/html (makes .venv on first use; cached)
+#   make book-force  the same, every page executed (what CI runs)
 #   make test        every test: unit, core without heyoka, exercise notebooks, browser
 #   make check-html  check the built book in headless Chromium (after make book)
 #   make bench       benchmarks (print timings and ratios; never fail on timing)
@@ -42,7 +43,7 @@ pytest_may_be_empty = $(PYTEST) $(1) || { rc=$$?; if [ $$rc -eq 5 ]; then echo "
         check-html bench lint format exercises clean distclean
 
 help:
-	@sed -n '3,10p' Makefile | sed 's/^# *//'
+	@sed -n '3,11p' Makefile | sed 's/^# *//'
 
 $(PY):
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info < (3, 11))' \
@@ -78,20 +79,28 @@ upgrade:
 	@echo "Upgraded to the newest versions with wheels: run 'make test' and 'make book'"
 	@echo "on the new lock (git diff requirements*.txt) before committing it."
 
-# Every page is executed on every build (_config.yml: execute_notebooks: force), in a
-# fresh kernel each; any warning or failing cell fails the build. The seconds of the
-# build go to _build/book-seconds-full (benchmarks/bench_startup.py reads them).
+# `make book` executes a page only when its code or the package changed: the execution
+# cache (_build/.jupyter_cache/<key>/, book/_ext/exec_cache.py) is keyed on each page's
+# code cells and on every file of pendulum/ and the lock files, and Sphinx reads again
+# only the pages that changed (all of them when the package did). `make book-force`
+# executes every page from a fresh kernel and reads every page (--all), without the
+# cache; under CI=true `make book` does that too. Either way any warning or failing
+# cell fails the build.
+BOOK_FORCE ?= $(if $(filter true 1,$(CI)),1,)
+export BOOK_FORCE
+book_forced = $(filter-out 0,$(BOOK_FORCE))
+
 book: $(STAMP)
 	@start=$$(date +%s); \
-	$(BIN)/jupyter-book build . --all $(JB_FLAGS) || exit $$?; \
-	secs=$$(( $$(date +%s) - start )); mkdir -p _build; echo "$$secs full" > _build/book-seconds-full; \
-	echo "make book: built in $$secs s (every page executed)"
+	$(BIN)/jupyter-book build . $(if $(book_forced),--all) $(JB_FLAGS) || exit $$?; \
+	secs=$$(( $$(date +%s) - start )); \
+	echo "make book: built in $$secs s ($(if $(book_forced),every page executed: forced,cached: only changed pages executed))"
 	@echo
 	@echo "The book is in _build/html/: open _build/html/index.html in a browser,"
 	@echo "or serve it with: $(PY) -m http.server -d _build/html 8000"
 
-book-force:
-	$(MAKE) book BOOK_FORCE=1
+book-force: BOOK_FORCE = 1
+book-force: book
 
 # ------------------------------------------------------------------ tests
 # The suites run their tests in parallel (pytest-xdist, one worker per core; the files

@@ -28,11 +28,11 @@ exclude_patterns:
   - "*.egg-info"
 
 execute:
-  # Every page runs on every build: the book is a test of the package. (Cached execution
-  # keyed on the package's hash was tried for issue 21 and taken back: in cache mode the
-  # executed notebooks in _build/jupyter_execute carry no outputs, which the HTML checks
-  # read; see the closing note.)
-  execute_notebooks: force
+  # A page runs again when its code or the package changed: the cache is keyed on each
+  # page's code cells and on every file of pendulum/ and the lock files (book/_ext/
+  # exec_cache.py). BOOK_FORCE=1 (make book-force; make book under CI=true) runs every
+  # page on every build, as CI does: the book is a test of the package.
+  execute_notebooks: cache
   timeout: 600 # seconds per cell
   raise_on_error: true # a failing cell fails the build
   allow_errors: false
@@ -78,6 +78,7 @@ sphinx:
     - sphinx_exercise
   local_extensions:
     asset_fixes: book/_ext # duplicate scripts, CDN stylesheet in outputs (see the module)
+    exec_cache: book/_ext # cache keyed on the package; executed notebooks with outputs
     student_copies: book/_ext # student copies of the exercise notebooks: download, launch
   config:
     exercise_style: solution_follow_exercise
