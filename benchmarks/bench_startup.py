@@ -12,19 +12,16 @@ average is printed.
     (2) ``import pendulum`` in a fresh process (in-process time). Goal: < 0.3 s.
     (3) the first ``pendulum.modulation`` in a fresh process against a repeated
         call in the same process. Goal: ratio <= 10 (no compile on first use).
-    (4) the book: a cached rebuild with one page re-executed against the full
-        build recorded by the last ``make book`` that executed every page (CI's);
-        skipped when there is none.
+    The book's cached rebuild against its full build: benchmarks/bench_book.py.
 
 Never fails on timing: it prints the ratios and the goals.
 
-Run: python benchmarks/bench_startup.py [--repeat N] [--no-book]
+Run: python benchmarks/bench_startup.py [--repeat N]
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import statistics
 import subprocess
@@ -45,8 +42,6 @@ t0 = time.perf_counter(); pendulum.modulation(traj); t1 = time.perf_counter()
 pendulum.modulation(traj); t2 = time.perf_counter()
 print(t1 - t0, t2 - t1)
 """
-#: The page whose edit the book rebuild imitates (a chapter of middling cost).
-BOOK_PAGE = "book/02_lagrangian.md"
 IMPORT = "import time; t = time.perf_counter(); import pendulum; print(time.perf_counter() - t)"
 
 
@@ -77,7 +72,6 @@ def load() -> str:
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3, help="runs of each process (median kept)")
-    ap.add_argument("--no-book", action="store_true", help="skip the cached book rebuild")
     args = ap.parse_args(argv)
     print(f"cpus {os.cpu_count()}, load average {load()}")
 
@@ -97,51 +91,7 @@ def main(argv=None) -> None:
     again = statistics.median(p[1] for p in pairs)
     print(f"(3) modulation, first call in a fresh process: {first * 1e3:.1f} ms; repeated: "
           f"{again * 1e3:.1f} ms; ratio = {first / again:.1f}   (goal <= 10)")  # fmt: skip
-
-    if args.no_book:
-        print("(4) book rebuild: not timed (--no-book)")
-    else:
-        bench_book()
     print(f"load average now {load()}")
-
-
-def bench_book() -> None:
-    """A cached rebuild, one page's cache record removed, against the last full build.
-
-    ``make book`` writes the seconds of its last full execution (every page run) to
-    ``_build/book-seconds-full``; this rebuild runs ``make book`` again with one page's
-    record taken out of the execution cache, as after editing that page's code.
-    """
-    stamp = ROOT / "_build" / "book-seconds-full"
-    cache = ROOT / "_build" / ".jupyter_cache"
-    if not cache.is_dir():
-        print("(4) book rebuild: not measured: the book executes every page on every build")
-        print("    (_config.yml: execute_notebooks: force; cached execution was taken back)")
-        return
-    if not stamp.exists():
-        print("(4) book rebuild: skipped (no full build recorded: run make book first)")
-        return
-    full = float(stamp.read_text().split()[0])
-    from jupyter_cache import get_cache
-
-    page = ROOT / BOOK_PAGE
-    jc = get_cache(str(cache))
-    for rec in jc.list_cache_records():
-        if Path(rec.uri).resolve() == page.resolve():
-            jc.remove_cache(rec.pk)
-    manifest = cache / "execute_book.json"  # scripts/execute_book.py: pages known cached
-    if manifest.exists():
-        known = json.loads(manifest.read_text())
-        known.pop(str(page), None)
-        manifest.write_text(json.dumps(known))
-    os.utime(page)  # Sphinx reads the page again, as after an edit
-    t0 = time.perf_counter()
-    subprocess.run(["make", "book"], check=True, stdout=subprocess.DEVNULL, cwd=ROOT,
-                   env={**os.environ, "BOOK_FORCE": ""})  # fmt: skip
-    cached = time.perf_counter() - t0
-    print(f"(4) book: full build {full:.0f} s; rebuild with one page ({page.name}) "
-          f"re-executed {cached:.0f} s; ratio = {cached / full:.2f}   (goals: full <= 60 s, "
-          "rebuild <= 20 s)")  # fmt: skip
 
 
 if __name__ == "__main__":
