@@ -85,14 +85,15 @@ upgrade:
 # only the pages that changed (all of them when the package did). `make book-force`
 # executes every page from a fresh kernel and reads every page (--all), without the
 # cache; under CI=true `make book` does that too. Either way any warning or failing
-# cell fails the build.
+# cell fails the build. scripts/build_book.py is the jupyter-book command without a
+# start-up stall (see the script).
 BOOK_FORCE ?= $(if $(filter true 1,$(CI)),1,)
 export BOOK_FORCE
 book_forced = $(filter-out 0,$(BOOK_FORCE))
 
 book: $(STAMP)
 	@start=$$(date +%s); \
-	$(BIN)/jupyter-book build . $(if $(book_forced),--all) $(JB_FLAGS) || exit $$?; \
+	$(PY) scripts/build_book.py build . $(if $(book_forced),--all) $(JB_FLAGS) || exit $$?; \
 	secs=$$(( $$(date +%s) - start )); \
 	echo "make book: built in $$secs s ($(if $(book_forced),every page executed: forced,cached: only changed pages executed))"
 	@echo

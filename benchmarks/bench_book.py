@@ -40,19 +40,13 @@ PAGE = "book/02_lagrangian.md"
 PACKAGE_FILE = "pendulum/labels.py"
 SENTENCE = " This sentence was added by the book benchmark."
 CODE_COMMENT = "# this comment was added by benchmarks/bench_book.py"
+#: make book's command (scripts/build_book.py: jupyter-book without a start-up stall).
+BUILD = [sys.executable, "scripts/build_book.py", "build", ".", "-W", "-n", "--keep-going"]
 EXECUTED = re.compile(r"(\S+): Executed notebook in ([\d.]+) seconds")
 
 
 def load() -> str:
     return " ".join(f"{v:.2f}" for v in os.getloadavg())
-
-
-def jupyter_book() -> str:
-    here = Path(sys.executable).parent / "jupyter-book"
-    found = here if here.is_file() else shutil.which("jupyter-book")
-    if not found:
-        raise SystemExit("bench_book: no jupyter-book next to this Python or on PATH")
-    return str(found)
 
 
 def scratch_copy(dest: Path) -> None:
@@ -74,8 +68,7 @@ def build(repo: Path, label: str) -> tuple[float, dict[str, float]]:
     log = repo / f"bench-{label}.log"
     t0 = time.perf_counter()
     with log.open("w") as out:
-        proc = subprocess.run([jupyter_book(), "build", ".", "-W", "-n", "--keep-going"],
-                              cwd=repo, env=env, stdout=out, stderr=subprocess.STDOUT)  # fmt: skip
+        proc = subprocess.run(BUILD, cwd=repo, env=env, stdout=out, stderr=subprocess.STDOUT)
     secs = time.perf_counter() - t0
     text = log.read_text(errors="replace")
     if proc.returncode:

@@ -32,13 +32,17 @@ Two more keep pages light and figures the same size of type:
 - :func:`plain_marks` writes the execution table's ✅ as "✓ ran": without an emoji font
   (a plain Linux desktop) the emoji is an empty box.
 - :func:`compress_images` re-encodes the built PNGs as 8-bit palette PNGs when that
-  saves more than a tenth of the file (line figures: a third of the size, same look).
+  saves more than a tenth of the file (line figures: a third of the size, same look);
+  the results are kept in ``_build/.png_cache`` by the hash of their source, so a
+  rebuild does not encode them again.
 """
 
 from __future__ import annotations
 
+import hashlib
 import html
 import re
+import shutil
 from pathlib import Path
 
 from docutils import nodes
@@ -176,23 +180,37 @@ def compress_images(app, exception) -> None:
     from PIL import Image
 
     folder = Path(app.outdir) / "_images"
+    # Sphinx copies every image again on every build (the compressed copy differs from
+    # its source), so each result is kept by the hash of what it was made from, and a
+    # rebuild copies it back instead of encoding it again ("" = no gain: left as is).
+    cache = Path(app.outdir).parent / ".png_cache"
+    cache.mkdir(exist_ok=True)
     for path in sorted(folder.glob("*.png")):
         before = path.stat().st_size
         if before < 60_000:
             continue
+        data = path.read_bytes()
+        made = cache / (hashlib.sha256(data).hexdigest() + ".png")
+        if made.is_file():
+            if made.stat().st_size:
+                shutil.copyfile(made, path)
+            continue
+        tmp = path.with_suffix(".tmp.png")
         try:
             with Image.open(path) as im:
                 im.load()
                 info = {k: v for k, v in im.info.items() if k == "dpi"}
                 rgb = im.convert("RGBA") if "A" in im.getbands() else im.convert("RGB")
             pal = rgb.quantize(256, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE)
-            tmp = path.with_suffix(".tmp.png")
             pal.save(tmp, optimize=True, **info)
         except Exception:  # noqa: BLE001 - leave an image Pillow cannot re-encode
+            tmp.unlink(missing_ok=True)
             continue
         if tmp.stat().st_size < 0.9 * before:
+            shutil.copyfile(tmp, made)
             tmp.replace(path)
         else:
+            made.write_bytes(b"")
             tmp.unlink()
 
 
