@@ -116,7 +116,7 @@ def _doctree_read(app, doctree) -> None:
 
 
 def _build_finished(app, exception) -> None:
-    if exception is None and not app._warncount:
+    if exception is None and not getattr(app, "_warncount", 0):
         return
     from sphinx.application import ENV_PICKLE_FILENAME
 
