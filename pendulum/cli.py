@@ -295,8 +295,8 @@ def _plot(traj, num, preds, path):
     from . import plots
 
     with plots.style():
-        fig, axes = plots.figure(2, 2, figsize=(11, 8))
-        plots.trajectory(traj, ax=axes[0, 0])
+        fig, axes = plots.figure(nrows=2, ncols=2, figsize=(11, 8))
+        plots.path(traj, ax=axes[0, 0])
         plots.time_series(traj, axes=[axes[0, 1], axes[1, 1]])
         plots.spectrum(traj, ax=axes[1, 0], modulation=num, theory=preds or None)
         fig.savefig(path, dpi=120)

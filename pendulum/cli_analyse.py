@@ -228,7 +228,7 @@ def _plot(track, mod, path) -> None:
 
     rec = record(track.t, track.x, track.y, mod)
     with plots.style():
-        fig, axes = plots.figure(2, 2, figsize=(11, 8))
+        fig, axes = plots.figure(nrows=2, ncols=2, figsize=(11, 8))
         plots.time_series(rec, axes=[axes[0, 0], axes[1, 0]])
         plots.spectrum(rec, ax=axes[0, 1], modulation=mod)
         lab_plots.envelope(rec, mod, ax=axes[1, 1])

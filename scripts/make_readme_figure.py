@@ -36,7 +36,7 @@ def main(out: str = "docs/pattern.png") -> Path:
         f"$0 \\leq t \\leq 2T$, $T = {period:.0f}$"
     )
     fig, ax = plt.subplots(figsize=(5, 5.4), dpi=100)
-    pendulum.plots.trajectory(traj, ax=ax, lw=0.35, label="pendulum.simulate", title=title)
+    pendulum.plots.path(traj, ax=ax, lw=0.35, label="pendulum.simulate", title=title)
     fig.tight_layout()
     path = Path(out)
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -124,7 +124,7 @@ def test_figure_draws_the_portrait():
 
     from pendulum import plots
 
-    fig, axes = plots.phase_portrait((0.01, 0.0))
+    fig, axes = plots.phase_portrait([sp_.portrait(k, 0.1, 0.2) for k in (0.01, 0.0)])
     try:
         assert len(axes) == 2
         por = sp_.portrait(0.01, 0.1, 0.2)
@@ -134,5 +134,5 @@ def test_figure_draws_the_portrait():
         assert [ln for ln in axes[1].lines if ln.get_label() == "fixed points"]
     finally:
         plt.close(fig)
-    with pytest.raises(ValueError, match="kappas"):
+    with pytest.raises(ValueError, match="portraits"):
         plots.phase_portrait(())

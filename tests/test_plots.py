@@ -10,7 +10,7 @@ import pytest
 from matplotlib.animation import FuncAnimation
 
 import pendulum
-from pendulum import plots, studies
+from pendulum import plots, studies, typeset
 from pendulum.records import Modulation
 
 
@@ -77,7 +77,7 @@ def test_style_keeps_interactive_mode_switched_on_inside():
 
 
 def test_figure_grid():
-    fig, axes = plots.figure(2, 3)
+    fig, axes = plots.figure(nrows=2, ncols=3)
     assert axes.shape == (2, 3)
 
 
@@ -119,7 +119,7 @@ def test_time_series_bad_axes(run):
 
 # ------------------------------------------------------------- trajectory
 def test_trajectory(run):
-    fig, ax = plots.trajectory(run)
+    fig, ax = plots.path(run)
     lines = ax.get_lines()
     assert len(lines) == 2  # the path and the release point
     np.testing.assert_array_equal(lines[0].get_xdata(), run.x)
@@ -130,8 +130,8 @@ def test_trajectory(run):
 
 
 def test_trajectory_into_given_axes(run):
-    fig, axes = plots.figure(1, 2)
-    out_fig, out_ax = plots.trajectory(run, ax=axes[1], mark_release=False)
+    fig, axes = plots.figure(nrows=1, ncols=2)
+    out_fig, out_ax = plots.path(run, ax=axes[1], mark_release=False)
     assert out_fig is fig and out_ax is axes[1]
     assert len(axes[1].get_lines()) == 1
 
@@ -170,7 +170,7 @@ def test_spectrum_marks_theory(run, measured):
 
 
 def test_comparison(run, measured):
-    fig, axes = plots.comparison(run, run, measured, measured)
+    fig, axes = plots.comparison(run, run, measured, predicted=measured)
     assert len(axes) == 3
     assert axes[0].get_title() == "numerical" and axes[1].get_title() == "analytical"
     assert axes[2].get_yscale() == "log"
@@ -280,9 +280,12 @@ def test_sweep_panels():
 
 def test_curves_needs_labels():
     with pytest.raises(ValueError, match="xlabel and ylabel"):
-        plots.curves([1, 2], {"a": [1, 2]})
+        plots.curves([1, 2], measured={"a": [1, 2]})
     fig, ax = plots.curves(
-        [1, 2], {"a": [1, 2]}, {"b": [2, 3]}, xlabel="$a$ ($l$)", ylabel=r"$\omega$ ($\omega_y$)"
+        [1, 2],
+        measured={"a": [1, 2]},
+        reference={"b": [2, 3]},
+        xlabel="$a$ ($l$)", ylabel=r"$\omega$ ($\omega_y$)"
     )
     assert len(ax.get_lines()) == 2
     _legend(ax)
@@ -390,7 +393,7 @@ def test_deviation_axis_spans_the_stated_decades(run, decades):
 
 def test_trajectory_one_swing_in(run):
     k = 10
-    fig, ax = plots.trajectory(run, one_swing_in=k)
+    fig, ax = plots.path(run, one_swing_in=k)
     path = ax.get_lines()[0]
     x, y = np.asarray(path.get_xdata(), float), np.asarray(path.get_ydata(), float)
     per = round(2 * np.pi / run.dt)  # samples per swing
@@ -406,7 +409,7 @@ def test_trajectory_one_swing_in(run):
     assert f"one swing in {k}" in path.get_label()
     for bad in (0, True, 2.5):
         with pytest.raises(ValueError, match="one_swing_in"):
-            plots.trajectory(run, one_swing_in=bad)
+            plots.path(run, one_swing_in=bad)
 
 
 def test_animation_html_alt_text(run):
@@ -422,12 +425,12 @@ def test_typeset_breaks_a_long_sum_for_a_phone_by_default():
 
     x = sp.Symbol("x")
     long = sum(sp.Symbol(f"a_{k}") * x**k / sp.Symbol(f"l_{k}") ** 2 for k in range(1, 12))
-    assert len(sp.latex(long)) > plots.PHONE_CHARS
+    assert len(sp.latex(long)) > typeset.PHONE_CHARS
     tex = plots.typeset(sp.Eq(sp.Symbol("s"), long)).data
     body = tex.removeprefix(r"\begin{aligned}").removesuffix(r"\end{aligned}")
     lines = body.split(r" \\ ")
     assert len(lines) >= 2
-    assert all(len(line.replace(r"& \qquad", "")) < plots.PHONE_CHARS + 25 for line in lines)
+    assert all(len(line.replace(r"& \qquad", "")) < typeset.PHONE_CHARS + 25 for line in lines)
     assert sum(line.count("a_{") for line in lines) == 11  # no term lost or repeated
     short = sp.Symbol("a") + sp.Symbol("b")
     assert r"\qquad" not in plots.typeset(sp.Eq(sp.Symbol("s"), short)).data

@@ -18,11 +18,12 @@ import functools
 import matplotlib as mpl
 import matplotlib.pyplot as plt
 
-from ..labels import COMPONENT_COLORS, GEOMETRY_COLORS, PALETTE, SOURCE_COLORS
+from ..labels import AXIS_LABELS, COMPONENT_COLORS, GEOMETRY_COLORS, PALETTE, SOURCE_COLORS
 
 __all__ = [
     "PALETTE",
     "COLORS",
+    "LABELS",
     "STYLE",
     "style",
     "styled",
@@ -32,6 +33,7 @@ __all__ = [
     "legend_below",
     "legend_above",
     "kernel_shell",
+    "release_label",
 ]
 
 
@@ -76,6 +78,16 @@ show_figures_in_kernels()
 #: The Okabe–Ito palette, and colours by role: from :mod:`pendulum.labels`, the one table.
 #: The same role has the same colour in every figure.
 COLORS = {**COMPONENT_COLORS, **SOURCE_COLORS, **GEOMETRY_COLORS}
+
+#: Axis labels (symbol and unit) of the paper's quantities (:data:`pendulum.labels.AXIS_LABELS`).
+LABELS = AXIS_LABELS
+
+
+def release_label(traj) -> str:
+    """The release of a record as a panel title: ``κ``, ``x_0`` and ``y_0`` to three digits."""
+    # Three significant digits: a fitted κ or a measured amplitude has no more.
+    return rf"$\kappa={traj.kappa:.3g}$, $x_0={traj.x0:.3g}$, $y_0={traj.y0:.3g}$"
+
 
 _CYCLE = [PALETTE[k] for k in ("blue", "orange", "green", "vermillion", "purple", "sky", "black")]
 
@@ -170,7 +182,7 @@ def tidy(ax):
 
 
 @styled
-def figure(nrows: int = 1, ncols: int = 1, figsize=None, **kwargs):
+def figure(*, nrows: int = 1, ncols: int = 1, figsize=None, **kwargs):
     """An empty styled figure with a grid of axes (``plt.subplots``).
 
     Returns
@@ -183,7 +195,7 @@ def figure(nrows: int = 1, ncols: int = 1, figsize=None, **kwargs):
     return fig, axes
 
 
-def legend_below(ax, ncols: int = 2, **kwargs):
+def legend_below(ax, *, ncols: int = 2, **kwargs):
     """A legend under the axes, below the tick labels and the x label, clear of the data."""
     from matplotlib.transforms import offset_copy
 
@@ -194,6 +206,6 @@ def legend_below(ax, ncols: int = 2, **kwargs):
     )
 
 
-def legend_above(ax, ncols: int = 3, **kwargs):
+def legend_above(ax, *, ncols: int = 3, **kwargs):
     """A legend above the axes, right-aligned, clear of the data."""
     return ax.legend(loc="lower right", bbox_to_anchor=(1.0, 1.0), ncols=ncols, **kwargs)
