@@ -285,7 +285,8 @@ def test_curves_needs_labels():
         [1, 2],
         measured={"a": [1, 2]},
         reference={"b": [2, 3]},
-        xlabel="$a$ ($l$)", ylabel=r"$\omega$ ($\omega_y$)"
+        xlabel="$a$ ($l$)",
+        ylabel=r"$\omega$ ($\omega_y$)",
     )
     assert len(ax.get_lines()) == 2
     _legend(ax)
