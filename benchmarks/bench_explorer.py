@@ -21,8 +21,8 @@ import statistics
 import time
 
 import pendulum
-from pendulum.explorer import EXPLORER_MODELS
-from pendulum.widgets import Explorer
+from pendulum.interactive import Explorer
+from pendulum.interactive.explorer import EXPLORER_MODELS
 
 BUDGET = 0.3  # seconds per update
 
@@ -31,11 +31,11 @@ MOVES = {
     "kappa": [0.012, 0.015, 0.02, 0.03, 0.04, 0.05, 0.07, 0.1],
     "alpha": [0.01, 0.02, 0.025, 0.035, 0.04, 0.05, 0.06],
     "ratio": [1.0, 1.5, 2.5, 3.0],
-    "periods": [2.0, 6.0, 8.0],
+    "n_periods": [2.0, 6.0, 8.0],
     "length": [0.5, 2.0],
     "damping": [0.0002, 0.0005],
 }
-DEFAULTS = dict(kappa=0.01, alpha=0.03, ratio=2.0, periods=4.0, length=1.0, damping=0.0)
+DEFAULTS = dict(kappa=0.01, alpha=0.03, ratio=2.0, n_periods=4.0, length=1.0, damping=0.0)
 STAGES = ("theory", "simulate", "modulation", "draw", "render")
 
 

@@ -272,7 +272,7 @@ def _simulate(args):
     for note in notes:
         print(f"note: {note}")
     if args.length is not None:
-        from .explorer import time_unit
+        from .interactive.explorer import time_unit
 
         scale = time_unit(args.length)
         for m in (num, *preds):

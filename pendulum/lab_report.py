@@ -36,7 +36,7 @@ def plus_minus(value, error, digits: int = 4, unit: str = "") -> str:
         decimals = max(0, 1 - math.floor(math.log10(error)))
         text = f"{value:.{decimals}f} ± {error:.{decimals}f}"
     else:
-        text = format_value(value, digits)
+        text = format_value(value, digits=digits)
     return f"{text} {unit}".rstrip()
 
 

@@ -52,7 +52,7 @@ MISSING = "—"
 _SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 
 
-def format_value(value, digits: int = 6, *, percent: bool = False) -> str:
+def format_value(value, *, digits: int = 6, percent: bool = False) -> str:
     """One table cell as text: a plain number, a string, or "—" for ``None``.
 
     Parameters
@@ -138,7 +138,7 @@ class Table:
         Whether the first column names the row (rendered as ``<th scope="row">``).
     """
 
-    def __init__(self, headers, rows, caption=None, *, row_headers=False, numeric=None):
+    def __init__(self, headers, rows, *, caption=None, row_headers=False, numeric=None):
         self.headers = tuple(headers)
         self.rows = tuple(tuple(r) for r in rows)
         self.caption = caption
@@ -258,7 +258,7 @@ def _check_headers(headers, n: int, what: str) -> tuple[str, ...]:
     return headers
 
 
-def table(rows, headers, caption=None, *, digits: int = 6) -> Table:
+def table(rows, headers, *, caption=None, digits: int = 6) -> Table:
     """A generic table: rows of numbers and strings under headers.
 
     Parameters
@@ -290,9 +290,9 @@ def table(rows, headers, caption=None, *, digits: int = 6) -> Table:
     for i, r in enumerate(rows):
         if len(r) != len(headers):
             raise ValueError(f"rows[{i}] has {len(r)} cells, but there are {len(headers)} headers")
-    cells = [[format_value(c, digits) for c in r] for r in rows]
+    cells = [[format_value(c, digits=digits) for c in r] for r in rows]
     numeric = [[_is_number(c) for c in r] for r in rows]
-    return Table(headers, cells, caption, numeric=numeric)
+    return Table(headers, cells, caption=caption, numeric=numeric)
 
 
 def _is_number(value) -> bool:
@@ -417,8 +417,8 @@ def modulation_table(
     rows, numeric = [], []
     for f in fields:
         row = [_FIELD_SYMBOLS.get(f, f)]
-        row += [format_value(getattr(m, f), digits) for m in mods]
+        row += [format_value(getattr(m, f), digits=digits) for m in mods]
         row += [format_value(rel[i][f], percent=True) for i, _ in diffs]
         rows.append(row)
         numeric.append([False] + [True] * (len(row) - 1))
-    return Table(all_headers, rows, caption, row_headers=True, numeric=numeric)
+    return Table(all_headers, rows, caption=caption, row_headers=True, numeric=numeric)

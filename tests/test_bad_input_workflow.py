@@ -14,7 +14,7 @@ import pytest
 
 from pendulum import studies
 from pendulum.cli import main
-from pendulum.explorer import compute
+from pendulum.interactive.explorer import compute
 
 pytestmark = pytest.mark.simulates
 
@@ -161,17 +161,17 @@ EXPLORER_ROWS = [
      lambda r: r.error is None and (r.trajectory.x0, r.trajectory.y0) == (0.0, 0.08)
      and np.ptp(r.trajectory.y) > 0.15),  # it swings through ±0.08
     ("negative x0 mirrors positive x0", dict(x0=-0.03, y0=0.06),
-     lambda r: _period(r) == pytest.approx(_period(compute(0.03, 0.03, 0.06, periods=3.0)),
+     lambda r: _period(r) == pytest.approx(_period(compute(0.03, 0.03, 0.06, n_periods=3.0)),
                                            rel=1e-6)),  # x -> -x symmetry of the equations
     ("both coordinates negative", dict(x0=-0.03, y0=-0.06),
-     lambda r: _period(r) == pytest.approx(_period(compute(0.03, 0.03, 0.06, periods=3.0)),
+     lambda r: _period(r) == pytest.approx(_period(compute(0.03, 0.03, 0.06, n_periods=3.0)),
                                            rel=1e-6)),  # (x, y) -> (-x, -y)
     ("seconds on a rigid support", dict(kappa=0.0, x0=0.03, y0=0.06),
      lambda r: r.error is None and r.seconds(100.0) == pytest.approx(100 * math.sqrt(1 / 9.81))),
     ("unknown model", dict(model="rod"), lambda r: "model must be one of" in r.error),
     ("x0 not finite", dict(x0=float("nan")), lambda r: r.error and "x0" in r.error),
     ("string length negative", dict(length=-1.0), lambda r: r.error and "length" in r.error),
-    ("periods zero", dict(periods=0.0), lambda r: r.error and "periods" in r.error),
+    ("periods zero", dict(n_periods=0.0), lambda r: r.error and "n_periods" in r.error),
     ("bob at rest", dict(x0=0.0, y0=0.0), lambda r: r.error is not None),
 ]  # fmt: skip
 
@@ -180,7 +180,7 @@ EXPLORER_ROWS = [
     "kwargs, check", [r[1:] for r in EXPLORER_ROWS], ids=[r[0] for r in EXPLORER_ROWS]
 )
 def test_explorer_computation(kwargs, check):
-    args = dict(kappa=0.03, x0=0.03, y0=0.06, periods=3.0)
+    args = dict(kappa=0.03, x0=0.03, y0=0.06, n_periods=3.0)
     args.update(kwargs)
     kappa, x0, y0 = args.pop("kappa"), args.pop("x0"), args.pop("y0")
     res = compute(kappa, x0, y0, **args)
@@ -195,9 +195,9 @@ def test_explorer_options_are_keyword_only():
 
 def test_explorer_widget_keeps_any_release_and_reports_out_of_range():
     pytest.importorskip("ipywidgets")
-    from pendulum.widgets import Explorer
+    from pendulum.interactive import Explorer
 
-    ex = Explorer(kappa=0.03, x0=0, y0=0.08, periods=3.0)
+    ex = Explorer(kappa=0.03, x0=0, y0=0.08, n_periods=3.0)
     assert ex.release_point == (0.0, 0.08) and ex.result.error is None
     ex.set(x0=-0.03, y0=0.06)
     assert ex.release_point == pytest.approx((-0.03, 0.06))

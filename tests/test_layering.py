@@ -18,9 +18,10 @@ LAYERS = {
     "lab_result": 0,
     **dict.fromkeys(("simulation", "spectral"), 1),
     **dict.fromkeys(("theory", "multiscale", "slowflow", "surfaces"), 2),
-    **dict.fromkeys(("studies", "experiment", "explorer", "exercises", "lab", "static_frames"), 3),
+    **dict.fromkeys(("studies", "experiment", "exercises", "lab"), 3),
     **dict.fromkeys(("video_render", "lab_kappa"), 3),
-    **dict.fromkeys(("plots", "tables", "widgets", "_raster", "lab_plots", "lab_report"), 4),
+    **dict.fromkeys(("plots", "tables", "typeset", "lab_plots", "lab_report"), 4),
+    "interactive": 5,
     **dict.fromkeys(("cli", "cli_analyse", "cli_track", "__main__"), 5),
 }
 
@@ -76,7 +77,7 @@ def test_no_upward_import(path):
 
 def test_lazy_imports_are_seen():
     # explorer.validity_errors imports the sweeps inside the function body
-    lazy = [name for line, name in _imports(PKG / "explorer.py") if line > 40]
+    lazy = [name for line, name in _imports(PKG / "interactive" / "explorer.py") if line > 40]
     assert "studies" in lazy
     # and a relative import two levels up resolves to the top-level module
     assert "labels" in {name for _, name in _imports(PKG / "theory" / "__init__.py")}

@@ -17,12 +17,13 @@ import numpy as np
 import pytest
 
 import pendulum
-from pendulum import static_frames
+from pendulum.interactive import static_frames
 from pendulum.simulation import DEFAULT_GAMMA
 from pendulum.spectral import peaks
 
-widgets = pytest.importorskip("pendulum.widgets")
 pytest.importorskip("ipywidgets")
+from pendulum import interactive as widgets  # noqa: E402
+from pendulum.interactive.explorer_widget import readout_number  # noqa: E402
 
 GRID = static_frames.NORMAL_MODE_KAPPAS
 
@@ -31,7 +32,7 @@ GRID = static_frames.NORMAL_MODE_KAPPAS
 def frames():
     """The frames exactly as chapter 3 records them."""
     return static_frames.record_frames(
-        widgets.normal_mode_widget(kappa=0.05), "kappa", GRID, colours=static_frames.COLOURS
+        widgets.normal_mode_widget(kappa=0.05), "kappa", GRID, n_colors=static_frames.N_COLORS
     )
 
 
@@ -117,7 +118,7 @@ def test_palette_is_close_to_the_live_picture():
     """The stored frame differs from the live widget's PNG by a few grey levels at most."""
     w = widgets.normal_mode_widget(kappa=0.05)
     live = static_frames.record_frames(w, "kappa", (0.05,))[0]
-    stored = static_frames.record_frames(w, "kappa", (0.05,), colours=static_frames.COLOURS)[0]
+    stored = static_frames.record_frames(w, "kappa", (0.05,), n_colors=static_frames.N_COLORS)[0]
     worst, mean = static_frames.palette_deviation(live.png, stored.png)
     assert worst <= 32 and mean < 3, (worst, mean)
     assert len(stored.png) < len(live.png) / 2
@@ -136,7 +137,7 @@ def explorer():
 @pytest.fixture(scope="module")
 def explorer_frames(explorer):
     """The frames exactly as chapter 1 records them."""
-    return static_frames.record_grid(explorer, EXPLORER_GRID, colours=static_frames.COLOURS)
+    return static_frames.record_grid(explorer, EXPLORER_GRID, n_colors=static_frames.N_COLORS)
 
 
 def test_explorer_grid_is_on_the_live_sliders(explorer):
@@ -175,7 +176,7 @@ def test_explorer_frames_are_row_major_and_restore_the_widget(explorer, explorer
 def test_explorer_frame_matches_a_fresh_run(explorer_frames, at):
     """T and ζ_x of the frame against a new simulation, and against the order-2 slow flow."""
     from pendulum import slowflow
-    from pendulum.explorer import EXPLORER_TOL
+    from pendulum.interactive.explorer import EXPLORER_TOL
 
     k, a = at
     f = explorer_frames.frame(kappa=k, alpha=a)
@@ -191,7 +192,7 @@ def test_explorer_frame_matches_a_fresh_run(explorer_frames, at):
     need = max(300.0, 4 * v["T_slowflow"])
     assert need <= v["t_span"] <= 1.01 * need
     # and the readout shows this frame's numbers
-    assert widgets._fmt(v["T_numerics"]) in f.readout
+    assert readout_number(v["T_numerics"]) in f.readout
 
 
 @pytest.mark.simulates
@@ -251,7 +252,7 @@ def validity_frames():
     """The frames exactly as chapter 6 records them."""
     w = widgets.validity_widget(alpha=0.03)
     grid = static_frames.VALIDITY_ALPHAS
-    return static_frames.record_frames(w, "alpha", grid, colours=static_frames.COLOURS)
+    return static_frames.record_frames(w, "alpha", grid, n_colors=static_frames.N_COLORS)
 
 
 def test_validity_grid_is_the_maps_rows():
@@ -307,8 +308,8 @@ def test_grid_bad_input(explorer):
         grid(explorer, {"kappa": (0.01, 0.01)})
     with pytest.raises(ValueError, match="must be finite"):
         grid(explorer, {"kappa": (math.nan,)})
-    with pytest.raises(ValueError, match=r"colours must be None or an integer in \[2, 256\]"):
-        grid(explorer, {"kappa": (0.01,)}, colours=1)
+    with pytest.raises(ValueError, match=r"n_colors must be None or an integer in \[2, 256\]"):
+        grid(explorer, {"kappa": (0.01,)}, n_colors=1)
     with pytest.raises(ValueError, match="1 to 3 control names"):
         grid(explorer, {})
     g = grid(explorer, {"kappa": (0.01,), "alpha": (0.03,)})

@@ -1,4 +1,4 @@
-"""Tests of pendulum.widgets, driving the widgets from Python as a user would.
+"""Tests of pendulum.interactive's widgets, driving the widgets from Python as a user would.
 
 Each test sets control values (``widget.value = ...``, which fires the same
 observers a slider release fires in the browser) and checks that the data
@@ -16,13 +16,13 @@ import pytest
 ipywidgets = pytest.importorskip("ipywidgets")
 
 import pendulum  # noqa: E402
-from pendulum import widgets  # noqa: E402
-from pendulum.explorer import FALLBACK_PERIOD, compute  # noqa: E402
-from pendulum.widgets import Explorer  # noqa: E402
+from pendulum import interactive as widgets  # noqa: E402
+from pendulum.interactive import Explorer  # noqa: E402
+from pendulum.interactive.explorer import FALLBACK_PERIOD, compute  # noqa: E402
 
 PNG = b"\x89PNG\r\n\x1a\n"
 #: Short modulation periods (T ≈ 130-250) keep every update quick, on either backend.
-FAST = dict(kappa=0.03, alpha=0.03, ratio=2.0, periods=3.0)
+FAST = dict(kappa=0.03, alpha=0.03, ratio=2.0, n_periods=3.0)
 
 
 @pytest.fixture
@@ -45,7 +45,7 @@ def test_explorer_has_every_control_and_panel(ex):
         "alpha",
         "ratio",
         "model",
-        "periods",
+        "n_periods",
         "damping",
         "length",
         "overlays",
@@ -143,7 +143,7 @@ def test_readout_shows_the_papers_formula_and_seconds():
 
 def test_seconds_are_shown_on_a_rigid_support():
     # Params refuses kappa = 0, but the time unit sqrt(l/g) does not need kappa
-    ex = Explorer(kappa=0.0, alpha=0.03, ratio=2.0, periods=1.0, length=1.0)
+    ex = Explorer(kappa=0.0, alpha=0.03, ratio=2.0, n_periods=1.0, length=1.0)
     assert ex.result.error is None
     t = ex.result.t_span
     assert ex.result.seconds(t) == pytest.approx(t * math.sqrt(1.0 / 9.81))
@@ -153,7 +153,7 @@ def test_seconds_are_shown_on_a_rigid_support():
 def test_rigid_support_says_no_modulation_and_redraws_the_time_axes():
     """κ = 0: no period is predicted, so the title and the time axes name a unit τ, not T;
     the cached panels are redrawn when their labels change, and match a full draw."""
-    ex = Explorer(kappa=0.0, alpha=0.03, ratio=2.0, periods=1.0)
+    ex = Explorer(kappa=0.0, alpha=0.03, ratio=2.0, n_periods=1.0)
     assert not ex.result.modulated and ex.result.t_reference == FALLBACK_PERIOD
     title = ex.suptitle.get_text()
     assert "no modulation predicted; τ = 1000" in title and "T =" not in title
@@ -189,7 +189,7 @@ def test_string_length_changes_seconds_only(ex):
 
 
 def test_time_span_is_in_units_of_the_predicted_period(ex):
-    ex.controls["periods"].value = 5.0
+    ex.controls["n_periods"].value = 5.0
     r = ex.result
     # the package's one record-length policy: a whole number of time units
     assert r.t_span == math.ceil(5.0 * r.t_reference)
@@ -203,12 +203,12 @@ def test_alpha_and_ratio_set_the_release_point(ex):
     tr = ex.result.trajectory
     assert (tr.x0, tr.y0) == pytest.approx((0.04, 0.06))
     assert ex.lines["xy0"].get_xdata()[0] == pytest.approx(0.04)
-    ex2 = Explorer(kappa=0.03, x0=0.02, y0=0.05, periods=3.0)
+    ex2 = Explorer(kappa=0.03, x0=0.02, y0=0.05, n_periods=3.0)
     assert ex2.release_point == pytest.approx((0.02, 0.05))
 
 
 def test_a_release_on_the_y_axis_is_a_real_release():
-    ex = Explorer(kappa=0.03, x0=0, y0=0.08, periods=3.0)
+    ex = Explorer(kappa=0.03, x0=0, y0=0.08, n_periods=3.0)
     assert ex.release_point == (0.0, 0.08)
     tr = ex.result.trajectory
     assert ex.result.error is None and (tr.x0, tr.y0) == (0.0, 0.08)
@@ -310,7 +310,7 @@ def test_bob_at_rest_shows_a_message(ex):
 
 
 def test_formula_without_a_physical_root_is_not_an_error():
-    ex = Explorer(kappa=0.0, alpha=0.03, ratio=2.0, periods=1.0)
+    ex = Explorer(kappa=0.0, alpha=0.03, ratio=2.0, n_periods=1.0)
     assert ex.result.error is None
     assert ex.values["status_multiscale"] == "outside validity"
     assert "paper&#x27;s formulas: outside validity" in ex.readout.value
@@ -345,12 +345,12 @@ def test_an_unexpected_failure_is_contained(ex, monkeypatch):
         (dict(kappa=1.5), "kappa"),
         (dict(model="spherical"), "model"),
         (dict(damping=0.5), "damping"),
-        (dict(periods=-1.0), "periods"),
+        (dict(n_periods=-1.0), "n_periods"),
         (dict(length=0.0), "length"),
     ],
 )
 def test_compute_never_raises(kwargs, needle):
-    args = dict(kappa=0.03, x0=0.03, y0=0.06, periods=3.0)
+    args = dict(kappa=0.03, x0=0.03, y0=0.06, n_periods=3.0)
     args.update(kwargs)
     res = compute(**args)
     assert res.error is not None and needle in res.error

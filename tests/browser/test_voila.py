@@ -54,7 +54,7 @@ def test_moving_the_kappa_slider_updates_T_and_the_figure(page, voila_url):
     _wait_explorer(page, voila_url)
     # a web app: no code is shown
     assert page.locator(".jp-InputArea-editor").count() == 0
-    assert "from pendulum.widgets import" not in page.content()
+    assert "from pendulum.interactive import" not in page.content()
     page.screenshot(path=str(SHOTS / "voila_explorer_initial.png"), full_page=True)
     before = _state(page)
     assert before["src"], "the figure has no image source"

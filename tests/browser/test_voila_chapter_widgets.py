@@ -38,7 +38,7 @@ def _live_cell(chapter: str) -> str:
         for c in nb.cells
         if c.cell_type == "code"
         and "skip-execution" in c.metadata.get("tags", [])
-        and "from pendulum.widgets import" in c.source
+        and "from pendulum.interactive import" in c.source
     ]
     assert len(cells) == 1, f"{chapter}: {len(cells)} live widget cells, expected 1"
     return cells[0]
@@ -79,7 +79,7 @@ def test_live_widget_of_the_chapter_responds(page, chapter_server, chapter):
         " return i && i.getAttribute('src') && i.naturalWidth > 0; }",
         timeout=FIRST_RENDER_MS,
     )
-    assert "from pendulum.widgets import" not in page.content()  # a web app: no code
+    assert "from pendulum.interactive import" not in page.content()  # a web app: no code
     before_src, before_text = image.get_attribute("src"), _text(page)
     readout = slider.locator(".widget-readout").inner_text()
 

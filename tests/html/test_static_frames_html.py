@@ -226,7 +226,7 @@ def test_three_explorer_frames_match_fresh_runs():
     """Chapter 1's page at three grid points against a new reduced run and the order-2 slow flow."""
     import pendulum
     from pendulum import slowflow
-    from pendulum.explorer import EXPLORER_TOL
+    from pendulum.interactive.explorer import EXPLORER_TOL
 
     frames = _frames("book/01_phenomenon.html")
     assert len(frames) == 15

@@ -1,6 +1,6 @@
 """Raster helpers of the widgets: figures without pyplot, fast PNG, cached panels.
 
-Private to :mod:`pendulum.widgets` (presentation layer); nothing here knows
+Used by the widgets of :mod:`pendulum.interactive` (presentation layer); nothing here knows
 about pendulums.
 """
 

@@ -1,6 +1,6 @@
 """Precomputed frames of a live widget, for the static book (no kernel, no network).
 
-A live widget of :mod:`pendulum.widgets` redraws its figure when a control moves.
+A live widget of :mod:`pendulum.interactive` redraws its figure when a control moves.
 On the static HTML page no kernel runs, so :func:`record_frames` (one control) and
 :func:`record_grid` (several, e.g. κ × amplitude) drive the widget itself over a
 small grid at build time and keep, for each grid point, the PNG the widget drew,
@@ -13,7 +13,7 @@ the page.
 The widget is passed in (duck-typed: ``controls``, ``image``, ``readout``,
 ``values``, and ``set(**values)`` if it has one), so this workflow module imports
 nothing from the presentation layer, and the frames are the live widget's own
-pictures and numbers. ``colours=N`` stores each picture with a palette of at most
+pictures and numbers. ``n_colors=N`` stores each picture with a palette of at most
 ``N`` colours (Pillow's max-coverage quantizer), which makes a figure's PNG about
 five times smaller; :func:`palette_deviation` measures what that changed.
 """
@@ -34,7 +34,7 @@ import numpy as np
 __all__ = [
     "NORMAL_MODE_KAPPAS",
     "EXPLORER_GRID",
-    "COLOURS",
+    "N_COLORS",
     "VALIDITY_ALPHAS",
     "MAX_FRAMES",
     "Frame",
@@ -54,7 +54,7 @@ NORMAL_MODE_KAPPAS = (0.01, 0.02, 0.03, 0.05, 0.07, 0.1, 0.125, 0.15, 0.175, 0.2
 #: prompts ask about. 15 frames keep the chapter under 3 MB.
 EXPLORER_GRID = {"kappa": (0.0, 0.01, 0.02, 0.05, 0.1), "alpha": (0.01, 0.03, 0.1)}
 #: Palette size of the book's static frames (keeps chapter 1 under 3 MB, chapter 3 at 1.5).
-COLOURS = 128
+N_COLORS = 128
 #: The α values of chapter 6's static validity widget: the rows of its map.
 VALIDITY_ALPHAS = (0.01, 0.02, 0.03, 0.04, 0.05, 0.06)
 #: At most this many frames on one slider (the page stays light).
@@ -131,14 +131,14 @@ def _check_grid(name: str, grid, slider) -> tuple[float, ...]:
     return values
 
 
-def _with_palette(png: bytes, colours: int | None) -> bytes:
-    if colours is None:
+def _with_palette(png: bytes, n_colors: int | None) -> bytes:
+    if n_colors is None:
         return png
     from PIL import Image
 
     image = Image.open(io.BytesIO(png)).convert("RGB")
     out = io.BytesIO()
-    image.quantize(colours, method=Image.Quantize.MAXCOVERAGE).save(out, "PNG", optimize=True)
+    image.quantize(n_colors, method=Image.Quantize.MAXCOVERAGE).save(out, "PNG", optimize=True)
     return out.getvalue()
 
 
@@ -155,15 +155,15 @@ def palette_deviation(original: bytes, stored: bytes) -> tuple[int, float]:
     return int(d.max()), float(d.mean())
 
 
-def _check_colours(colours):
-    if colours is not None and not (isinstance(colours, int) and 2 <= colours <= 256):
-        raise ValueError(f"colours must be None or an integer in [2, 256], got {colours!r}")
+def _check_colors(n_colors):
+    if n_colors is not None and not (isinstance(n_colors, int) and 2 <= n_colors <= 256):
+        raise ValueError(f"n_colors must be None or an integer in [2, 256], got {n_colors!r}")
 
 
 def _controls(widget) -> dict:
     controls = getattr(widget, "controls", None)
     if not isinstance(controls, dict):
-        raise ValueError("widget must have a dict of controls (a widget of pendulum.widgets)")
+        raise ValueError("widget must have a dict of controls (a widget of pendulum.interactive)")
     return controls
 
 
@@ -178,19 +178,19 @@ def _snapshot(widget, value, what: str) -> Frame:
     return Frame(value, bytes(widget.image.value), readout, dict(widget.values))
 
 
-def record_frames(widget, control: str, grid, *, colours: int | None = None) -> list[Frame]:
+def record_frames(widget, control: str, grid, *, n_colors: int | None = None) -> list[Frame]:
     """Drive ``widget``'s control ``control`` over ``grid`` and keep each frame.
 
     Parameters
     ----------
     widget : ipywidgets.VBox or Explorer
-        A widget of :mod:`pendulum.widgets` with ``controls``, ``image``,
+        A widget of :mod:`pendulum.interactive` with ``controls``, ``image``,
         ``readout`` and ``values``.
     control : str
         The name of the control in ``widget.controls``.
     grid : sequence of float
         The control's values, 1 to 12 of them, inside the control's range.
-    colours : int, optional
+    n_colors : int, optional
         Store each PNG with a palette of at most this many colours (2–256).
 
     Returns
@@ -198,11 +198,11 @@ def record_frames(widget, control: str, grid, *, colours: int | None = None) -> 
     list of Frame
         In grid order; each frame's ``value`` is the control's value.
     """
-    g = record_grid(widget, {control: grid}, colours=colours)
+    g = record_grid(widget, {control: grid}, n_colors=n_colors)
     return [Frame(f.value[0], f.png, f.readout, f.values) for f in g.frames]
 
 
-def record_grid(widget, grid: Mapping[str, Sequence[float]], *, colours=None) -> FrameGrid:
+def record_grid(widget, grid: Mapping[str, Sequence[float]], *, n_colors=None) -> FrameGrid:
     """Drive several controls of ``widget`` over the product of their grids.
 
     Parameters
@@ -214,7 +214,7 @@ def record_grid(widget, grid: Mapping[str, Sequence[float]], *, colours=None) ->
     grid : mapping of str to sequence of float
         For each control (1 to 3 of them), 1 to 12 values inside its range
         and on its step; at most :data:`MAX_FRAMES` frames in all.
-    colours : int, optional
+    n_colors : int, optional
         Store each PNG with a palette of at most this many colours (2–256).
 
     Returns
@@ -223,7 +223,7 @@ def record_grid(widget, grid: Mapping[str, Sequence[float]], *, colours=None) ->
         The frames in row-major order (the first control varies slowest).
     """
     controls = _controls(widget)
-    _check_colours(colours)
+    _check_colors(n_colors)
     if not isinstance(grid, Mapping) or not 1 <= len(grid) <= 3:
         raise ValueError(f"grid must map 1 to 3 control names to values, got {grid!r}")
     unknown = [name for name in grid if name not in controls]
@@ -254,7 +254,7 @@ def record_grid(widget, grid: Mapping[str, Sequence[float]], *, colours=None) ->
                 if float(controls[name].value) != v:  # the slider snapped: the frame would lie
                     raise ValueError(f"grid value {name} = {v:g} is not on the control's step")
             f = _snapshot(widget, combo, what)
-            frames.append(Frame(combo, _with_palette(f.png, colours), f.readout, f.values))
+            frames.append(Frame(combo, _with_palette(f.png, n_colors), f.readout, f.values))
     finally:
         move(start)
     return FrameGrid(axes, tuple(frames))

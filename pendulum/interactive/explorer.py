@@ -1,6 +1,6 @@
 """The explorer's computation: one setting of the controls, run through the package.
 
-This is the workflow behind :class:`pendulum.widgets.Explorer` and the
+This is the workflow behind :class:`pendulum.interactive.Explorer` and the
 chapter widgets; the widgets only draw what these functions return.
 
 :func:`compute`
@@ -34,14 +34,14 @@ from typing import Any
 
 import numpy as np
 
-from . import spectral as _spectral
-from .params import Params, check_finite, check_positive
-from .records import Modulation, Trajectory
-from .simulation import DEFAULT_GAMMA, simulate
-from .spectral import Spectrum, modulation, peaks, spectrum
-from .studies.policy import record_length, reference_period
-from .theory import NoPhysicalRoot
-from .theory import get as get_theory
+from .. import spectral as _spectral
+from ..params import Params, check_finite, check_positive
+from ..records import Modulation, Trajectory
+from ..simulation import DEFAULT_GAMMA, simulate
+from ..spectral import Spectrum, modulation, peaks, spectrum
+from ..studies.policy import record_length, reference_period
+from ..theory import NoPhysicalRoot
+from ..theory import get as get_theory
 
 __all__ = [
     "EXPLORER_MODELS",
@@ -83,7 +83,7 @@ BEST_PREDICTION = ("slowflow", "multiscale")
 _G = next(f.default for f in fields(Params) if f.name == "g")
 
 
-def time_unit(length: float, g: float = _G) -> float:
+def time_unit(length: float, *, g: float = _G) -> float:
     """The time unit ``1/omega_y = sqrt(l/g)`` in seconds, for a string ``length`` in m.
 
     It does not depend on κ, so it exists for the rigid support (κ = 0) too.
@@ -143,7 +143,7 @@ class ExplorerResult:
     ----------
     inputs : dict
         The settings it ran with: ``kappa``, ``x0``, ``y0``, ``model``,
-        ``periods``, ``damping``, ``length``, ``overlays``.
+        ``n_periods``, ``damping``, ``length``, ``overlays``.
     trajectory : Trajectory or None
         The simulated motion (None when the setting was invalid).
     numerics : Modulation or None
@@ -267,7 +267,7 @@ def compute(
     y0: float,
     *,
     model: str = "reduced",
-    periods: float = 4.0,
+    n_periods: float = 4.0,
     damping: float = 0.0,
     length: float = 1.0,
     backend: str = "auto",
@@ -284,7 +284,7 @@ def compute(
         Release point from rest (any point the model accepts: on an axis, or
         with negative coordinates).
     model : {"linear", "reduced", "exact"}
-    periods : float
+    n_periods : float
         Record length in units of the predicted modulation period.
     damping : float
         Viscous damping rate of the bob.
@@ -307,7 +307,7 @@ def compute(
         x0=x0,
         y0=y0,
         model=model,
-        periods=periods,
+        n_periods=n_periods,
         damping=damping,
         length=length,
         overlays=overlays,
@@ -318,7 +318,7 @@ def compute(
         if model not in EXPLORER_MODELS:
             raise ValueError(f"model must be one of {EXPLORER_MODELS}; got {model!r}")
         kappa, x0, y0 = (check_finite(n, v) for n, v in (("kappa", kappa), ("x0", x0), ("y0", y0)))
-        periods = check_positive("periods", periods)
+        n_periods = check_positive("n_periods", n_periods)
         res.time_unit = time_unit(length)
         # validate the release before asking the theories (the model's own message)
         simulate(kappa, x0, y0, 1.0, n=2, model=model, backend=backend, damping=damping)
@@ -328,8 +328,8 @@ def compute(
         ref, src = _reference(res.predictions, kappa)
         res.t_reference, res.reference = ref, src
         t_cap = MAX_T_SPAN[model]
-        span = periods * ref
-        res.t_span = record_length(ref, kappa, n_periods=periods, t_min=MIN_T_SPAN, t_cap=t_cap)
+        span = n_periods * ref
+        res.t_span = record_length(ref, kappa, n_periods=n_periods, t_min=MIN_T_SPAN, t_cap=t_cap)
         if span > t_cap:
             res.notes.append(
                 f"time span clipped to t = {t_cap:g} ({t_cap / ref:.3g} T) to keep updates fast"
@@ -455,7 +455,7 @@ def validity_errors(
         the theory has no prediction.
     table : SweepTable
     """
-    from .studies import sweep
+    from ..studies import sweep
 
     k, a = np.broadcast_arrays(np.asarray(kappas, float), np.asarray(alphas, float))
     table = sweep(
