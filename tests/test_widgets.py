@@ -321,7 +321,7 @@ def test_a_failing_drawing_is_contained(ex, monkeypatch):
     def broken(res):
         raise RuntimeError("boom")
 
-    monkeypatch.setattr(ex, "_draw", broken)
+    monkeypatch.setattr(ex.plot, "draw", broken)  # the figure (plots.explorer) fails
     ex.controls["kappa"].value = 0.04  # must not raise
     assert "could not draw" in ex.message.value and "boom" in ex.message.value
 
