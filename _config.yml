@@ -92,7 +92,7 @@ sphinx:
     html_css_files:
       - pendulum-book.css # pendulum.tables boxes that scroll sideways on a phone; phone wrapping
     html_js_files:
-      - frame-slider.js # the static sliders of pendulum.static_frames (inert on other pages)
+      - frame-slider.js # the static sliders of pendulum.interactive.static_frames (inert on other pages)
       - phone.js # scroll cues for wide tables and equations; stacks wide tables on a phone
     nb_ipywidgets_js:
       widgets-setup.js: {} # font path and MathJax 3 shim for the manager (see the file)

@@ -1,4 +1,4 @@
-// The book's static frame slider (pendulum.static_frames.slider_html): one
+// The book's static frame slider (pendulum.interactive.static_frames.slider_html): one
 // <input type=range> per control, swapping precomputed images and numbers with no
 // kernel and no request (the frames are data: URIs in the page). With several
 // controls the frames are in row-major order, the first control varying slowest.
