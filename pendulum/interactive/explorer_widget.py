@@ -88,6 +88,9 @@ class Explorer:
         What the last update computed.
     figure : matplotlib.figure.Figure
         The figure (no pyplot involved); its artists are updated in place.
+    plot : pendulum.plots.explorer.ExplorerFigure
+        What draws the figure from each result (``axes``, ``lines`` and
+        ``suptitle`` are its artists).
     """
 
     def __init__(
