@@ -272,7 +272,7 @@ def _simulate(args):
     for note in notes:
         print(f"note: {note}")
     if args.length is not None:
-        from .explorer import time_unit
+        from .interactive.explorer import time_unit
 
         scale = time_unit(args.length)
         for m in (num, *preds):
@@ -295,8 +295,8 @@ def _plot(traj, num, preds, path):
     from . import plots
 
     with plots.style():
-        fig, axes = plots.figure(2, 2, figsize=(11, 8))
-        plots.trajectory(traj, ax=axes[0, 0])
+        fig, axes = plots.figure(nrows=2, ncols=2, figsize=(11, 8))
+        plots.path(traj, ax=axes[0, 0])
         plots.time_series(traj, axes=[axes[0, 1], axes[1, 1]])
         plots.spectrum(traj, ax=axes[1, 0], modulation=num, theory=preds or None)
         fig.savefig(path, dpi=120)
