@@ -1,7 +1,7 @@
 """The lab's results as tables: HTML in a notebook, aligned text in a terminal.
 
 Presentation only: each function takes a result of
-:func:`pendulum.experiment.analyse` or :mod:`pendulum.lab` and returns a
+:func:`pendulum.lab.analyse` or :mod:`pendulum.lab` and returns a
 :class:`pendulum.tables.Table` (``print`` it, or let a notebook show it).
 
 * :func:`summary` — the result in plain words, with the verdict and the next step.
@@ -16,16 +16,16 @@ from __future__ import annotations
 
 import math
 
-from . import paper
-from .lab import BUDGET_STEPS, Budget, Comparison
-from .lab_result import MeasuredModulation
-from .labels import FIELD_SYMBOLS
-from .tables import Table, format_value, table
+from .. import paper
+from .verdicts import BUDGET_STEPS, Budget, Comparison
+from .result import MeasuredModulation
+from ..labels import FIELD_SYMBOLS
+from ..tables import Table, format_value, table
 
 __all__ = ["report", "summary", "budget_parts", "comparison", "budget", "plus_minus", "ADVICE"]
 
 
-def plus_minus(value, error, digits: int = 4, unit: str = "") -> str:
+def plus_minus(value, error, *, digits: int = 4, unit: str = "") -> str:
     """``"43.14 ± 0.17 s"``: the value rounded to its error's second significant digit.
 
     ``"—"`` for a missing value; without an error, ``digits`` significant digits.
@@ -43,13 +43,13 @@ def plus_minus(value, error, digits: int = 4, unit: str = "") -> str:
 def _check(measurement) -> None:
     if not isinstance(measurement, MeasuredModulation):
         raise ValueError(
-            "measurement must be the MeasuredModulation that pendulum.experiment.analyse "
+            "measurement must be the MeasuredModulation that pendulum.lab.analyse "
             f"returns; got {type(measurement).__name__}"
         )
 
 
 def report(measurement: MeasuredModulation, *, caption: str | None = None) -> Table:
-    """A measurement from :func:`pendulum.experiment.analyse` as a readable table.
+    """A measurement from :func:`pendulum.lab.analyse` as a readable table.
 
     Rows: κ (and how it was found), the modulation period T in seconds and in
     units of ``1/ω_y``, the damping rate and the quality factor Q, the lines
@@ -97,8 +97,8 @@ def report(measurement: MeasuredModulation, *, caption: str | None = None) -> Ta
 
 
 def budget_parts(measurement: MeasuredModulation, *, caption: str | None = None) -> Table:
-    """κ's error budget (:func:`pendulum.lab_kappa.kappa_budget`) part by part."""
-    from .lab_kappa import BUDGET_PARTS
+    """κ's error budget (:func:`pendulum.lab.kappa.kappa_budget`) part by part."""
+    from .kappa import BUDGET_PARTS
 
     _check(measurement)
     m = measurement
@@ -147,14 +147,14 @@ def _longer_film(m: MeasuredModulation) -> float | None:
     return (factor - 1) * m.duration_s
 
 
-def summary(measurement: MeasuredModulation, comparison: Comparison | None = None) -> str:
+def summary(measurement: MeasuredModulation, *, comparison: Comparison | None = None) -> str:
     """The result in plain words: κ ± error, T ± error, whether the film is long enough,
     the verdict against the theories and the next step.
 
     Parameters
     ----------
     measurement : MeasuredModulation
-        From :func:`pendulum.experiment.analyse`.
+        From :func:`pendulum.lab.analyse`.
     comparison : Comparison, optional
         From :func:`pendulum.lab.compare`, for the verdict.
 
@@ -217,7 +217,7 @@ def summary(measurement: MeasuredModulation, comparison: Comparison | None = Non
 
 
 def _part(key: str) -> str:
-    from .lab_kappa import BUDGET_PARTS
+    from .kappa import BUDGET_PARTS
 
     text = dict(BUDGET_PARTS).get(key, key)
     return text[4:] if text.startswith("the ") else text

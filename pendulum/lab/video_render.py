@@ -1,4 +1,4 @@
-"""Rendered videos of a pendulum of known truth, to test :mod:`pendulum.video`.
+"""Rendered videos of a pendulum of known truth, to test :mod:`pendulum.lab.video`.
 
 :func:`render_video` draws a shaded sphere (the bob) at given positions onto
 a textured background (smooth blotches, a grid of floor tiles and a few dark
@@ -11,7 +11,7 @@ scale, and returns the truth in the pixels and metres a tracker should find.
 
 Frames are rendered and encoded one at a time (bounded memory). Pixel
 centres are at integer coordinates (the convention of
-:class:`pendulum.video.VideoTrack`).
+:class:`pendulum.lab.video.VideoTrack`).
 """
 
 from __future__ import annotations
@@ -184,7 +184,7 @@ def render_video(
     """
     import av
 
-    from .progress import progress_bar
+    from ..progress import progress_bar
 
     t = np.asarray(t, dtype=float)
     col = np.asarray(col, dtype=float)
@@ -334,8 +334,8 @@ def render_pendulum(
     -------
     RenderedVideo
     """
-    from .params import check_positive
-    from .simulation import simulate
+    from ..params import check_positive
+    from ..simulation import simulate
 
     check_positive("scale", scale)
     check_positive("duration_s", duration_s)

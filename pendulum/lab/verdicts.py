@@ -1,7 +1,7 @@
 """The lab's verdicts: a measurement against the theories, an error budget, where each holds.
 
 Three workflows for a student who has measured the pendulum with
-:func:`pendulum.experiment.analyse`:
+:func:`pendulum.lab.analyse`:
 
 * :func:`compare` sets the measured modulation period against the paper's
   formulas, the resonant slow flows of the ``reduced`` (paraboloid) and
@@ -16,7 +16,7 @@ Three workflows for a student who has measured the pendulum with
   in T of the paper's formula and of the slow flow against full numerics,
   with the curves where the paper's non-resonant denominators vanish.
 
-All results are plain data (dataclasses of numbers); :mod:`pendulum.lab_report`
+All results are plain data (dataclasses of numbers); :mod:`pendulum.lab.report`
 turns them into tables.
 """
 
@@ -28,8 +28,10 @@ from typing import Any
 
 import numpy as np
 
-from .lab_result import MeasuredModulation
-from .simulation import DEFAULT_GAMMA, simulate, simulate_many
+from ..simulation import DEFAULT_GAMMA, simulate, simulate_many
+from .analysis import analyse
+from .result import MeasuredModulation
+from .synthetic import synthetic_measurement
 
 __all__ = [
     "ComparisonRow",
@@ -51,7 +53,7 @@ PAPER_RELEASES = ((0.01, 0.03, 0.06), (0.01, 0.04, 0.08), (0.01, 0.06, 0.12), (0
 
 
 def _theory(name: str):
-    from . import theory
+    from .. import theory
 
     return theory.get(name)
 
@@ -132,13 +134,13 @@ def compare(
     a simulation of the 3-D rod on the sphere at the fitted κ, the
     measurement's ``gamma`` (or the default γ), the release amplitudes and
     the fitted damping, sampled at the record's frame rate over the record's
-    span and analysed by :func:`pendulum.experiment.analyse` like the data,
+    span and analysed by :func:`pendulum.lab.analyse` like the data,
     so that damping affects it in the same way.
 
     Parameters
     ----------
     measurement : MeasuredModulation
-        The result of :func:`pendulum.experiment.analyse`, with a κ.
+        The result of :func:`pendulum.lab.analyse`, with a κ.
     theories : sequence of str
         Theory registry names (keyword-only).
     exact : bool
@@ -192,14 +194,14 @@ def compare(
 def _check_measurement(measurement) -> None:
     if not isinstance(measurement, MeasuredModulation):
         raise ValueError(
-            "measurement must be the MeasuredModulation that pendulum.experiment.analyse "
+            "measurement must be the MeasuredModulation that pendulum.lab.analyse "
             f"returns; got {type(measurement).__name__} with source "
             f"{getattr(measurement, 'source', None)!r}"
         )
 
 
 def _label(source: str) -> str:
-    from .labels import SOURCE_LABELS
+    from ..labels import SOURCE_LABELS
 
     return SOURCE_LABELS.get(source, source)
 
@@ -207,8 +209,6 @@ def _label(source: str) -> str:
 def _exact_period(measurement: MeasuredModulation) -> tuple[float | None, str]:
     """T of the ``exact`` model filmed and analysed like the measurement."""
     import warnings
-
-    from .experiment import analyse, synthetic_measurement
 
     m = measurement
     gamma = m.gamma
@@ -315,8 +315,8 @@ def envelope_period(traj, *, smooth: float = 2 * math.pi) -> float | None:
 
 def _numerical_periods(points, model, gamma, n_periods=6):
     """T by :func:`pendulum.modulation` of one simulation per point and model."""
-    from .spectral import modulation
-    from .theory import get
+    from ..spectral import modulation
+    from ..theory import get
 
     out = []
     for kappa, x0, y0 in points:
@@ -327,7 +327,7 @@ def _numerical_periods(points, model, gamma, n_periods=6):
     return out
 
 
-def error_budget(points=PAPER_RELEASES, *, gamma: float = DEFAULT_GAMMA) -> Budget:
+def error_budget(*, points=PAPER_RELEASES, gamma: float = DEFAULT_GAMMA) -> Budget:
     """The modulation period down the steps of idealisation, at each release point.
 
     For each ``(κ, x0, y0)``: T from simulations of the ``exact`` (3-D rod with
@@ -342,7 +342,7 @@ def error_budget(points=PAPER_RELEASES, *, gamma: float = DEFAULT_GAMMA) -> Budg
     points : sequence of (κ, x0, y0)
         Default :data:`PAPER_RELEASES`.
     gamma : float
-        Rod-to-bob mass ratio of the exact model (keyword-only).
+        Rod-to-bob mass ratio of the exact model.
 
     Returns
     -------
@@ -350,8 +350,8 @@ def error_budget(points=PAPER_RELEASES, *, gamma: float = DEFAULT_GAMMA) -> Budg
         Rows in the order of ``points``; ``verdict`` says which model a
         measurement should be compared with.
     """
-    from .params import check_finite
-    from .theory import get
+    from ..params import check_finite
+    from ..theory import get
 
     gamma = check_finite("gamma", gamma)
     if gamma <= 0:
@@ -471,7 +471,7 @@ def error_map(kappa, alpha, *, ratio: float = 2.0, model: str = "reduced",
     """
     import time
 
-    from . import multiscale, slowflow
+    from .. import multiscale, slowflow
 
     kappa = np.atleast_1d(np.asarray(kappa, dtype=float))
     alpha = np.atleast_1d(np.asarray(alpha, dtype=float))

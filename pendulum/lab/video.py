@@ -1,7 +1,7 @@
 """From a phone video to a track of the bob: decoding, detection, calibration.
 
 A student films the pendulum from below (or above) and :func:`track_video`
-finds the bob in every frame, so that :func:`pendulum.experiment.analyse` can
+finds the bob in every frame, so that :func:`pendulum.lab.analyse` can
 take the record without Tracker in between.
 
 Decoding
@@ -59,7 +59,7 @@ Camera tilt
     keystone's combination lines (at ``2σ`` and ``σ_x ± σ_y``) lie far from
     the main lines and do not move them.
 
-The output is the Tracker text layout that :func:`pendulum.tracker.load_csv`
+The output is the Tracker text layout that :func:`pendulum.lab.load_csv`
 reads (:meth:`VideoTrack.to_tracker`), with a column ``quality`` per frame
 and empty cells for the gaps.
 """
@@ -262,7 +262,7 @@ def scale_from_ruler(p1, p2, length: float) -> float:
     ValueError
         If the points coincide or ``length`` is not a positive number.
     """
-    from .params import check_positive
+    from ..params import check_positive
 
     length = check_positive("ruler length", length)
     (x1, y1), (x2, y2) = (tuple(map(float, p)) for p in (p1, p2))
@@ -312,7 +312,7 @@ def tilted_camera(x, y, tilt: float, *, axis: float = 0.0, distance: float = 1.5
         Image positions (in metres at the plane's scale on the optical axis),
         in the camera's axes turned with the tilt axis back to ``x``.
     """
-    from .params import check_finite, check_positive
+    from ..params import check_finite, check_positive
 
     tilt = check_finite("tilt", tilt)
     if not abs(tilt) < math.pi / 2:
@@ -371,13 +371,13 @@ class VideoTrack:
     def lost_fraction(self) -> float:
         return float(1.0 - self.found.mean())
 
-    def xy(self, scale: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    def xy(self, *, scale: float | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Positions ``x = col``, ``y = −row`` (pixels), times ``scale`` (m/px) if given."""
         s = 1.0 if scale is None else float(scale)
         return self.col * s, -self.row * s
 
     def to_tracker(self, path, *, scale: float | None = None) -> None:
-        """Write the Tracker text layout :func:`pendulum.tracker.load_csv` reads.
+        """Write the Tracker text layout :func:`pendulum.lab.load_csv` reads.
 
         Comment lines (the video, units, bob size, lost frames), the track's
         name, the columns ``t, x, y, quality``; lost frames keep their row
@@ -385,7 +385,7 @@ class VideoTrack:
         ``x, y`` are metres with ``scale`` (m/px), else pixels, as the header
         says.
         """
-        x, y = self.xy(scale)
+        x, y = self.xy(scale=scale)
         unit = "m" if scale is not None else "px"
         calib = (
             f"calibrated: {scale:.6g} m per pixel"
@@ -533,8 +533,8 @@ def track_video(
     """
     from scipy import ndimage
 
-    from .params import check_positive
-    from .progress import progress_bar
+    from ..params import check_positive
+    from ..progress import progress_bar
 
     name = os.fsdecode(path)
     if not (isinstance(max_lost, (int, float)) and 0 <= max_lost < 1):

@@ -1,13 +1,13 @@
 """Command line: ``python -m pendulum analyse FILE --length L``.
 
-Reads a Tracker export (:func:`pendulum.tracker.load_csv`), analyses it
-(:func:`pendulum.experiment.analyse`: κ, T, damping, the lines, the camera's
-tilt), prints the result in plain words (:func:`pendulum.lab_report.summary`),
+Reads a Tracker export (:func:`pendulum.lab.load_csv`), analyses it
+(:func:`pendulum.lab.analyse`: κ, T, damping, the lines, the camera's
+tilt), prints the result in plain words (:func:`pendulum.lab.report.summary`),
 the report, κ's error budget and the comparison with the theories
 (:func:`pendulum.lab.compare`); ``--json`` writes every number with its error
 and unit; with ``--plot`` it writes a figure of the
 record, its spectrum with the lines marked and the amplitude envelope. Bad
-input exits with code 2 and a one-line message (through :mod:`pendulum.cli`).
+input exits with code 2 and a one-line message (through :func:`pendulum.cli.main`).
 """
 
 from __future__ import annotations
@@ -16,6 +16,9 @@ import argparse
 import math
 import os
 import warnings
+
+from .args import check_outputs, check_writable, finite_float
+from .track import for_analyse
 
 EXAMPLES = """\
 examples:
@@ -72,8 +75,6 @@ def _gamma(text: str):
 
 def add_parser(sub, parent) -> argparse.ArgumentParser:
     """Register ``analyse`` on the sub-parsers ``sub`` of :func:`pendulum.cli.build_parser`."""
-    from .cli import _float
-
     p = sub.add_parser(
         "analyse",
         help="analyse a tracked pendulum (Tracker export): kappa, T and the comparison",
@@ -88,20 +89,20 @@ def add_parser(sub, parent) -> argparse.ArgumentParser:
     )
     p.error = parent.error  # one-line errors for the sub-command too
     p.add_argument("file", metavar="FILE", help="Tracker text export, or a video (MP4, MOV)")
-    p.add_argument("--length", type=_float("--length"), required=True,
+    p.add_argument("--length", type=finite_float("--length"), required=True,
                    help="pendulum length in metres, suspension to the bob's centre")  # fmt: skip
-    p.add_argument("--g", type=_float("--g"), default=9.81,
+    p.add_argument("--g", type=finite_float("--g"), default=9.81,
                    help="gravitational acceleration in m/s² (default 9.81)")  # fmt: skip
     p.add_argument("--rotate", type=_rotate, default="auto",
                    help="camera tilt: 'auto' (default) or an angle in degrees")  # fmt: skip
-    p.add_argument("--scale", type=_float("--scale"), default=1.0,
+    p.add_argument("--scale", type=finite_float("--scale"), default=1.0,
                    help="metres per unit of x and y (e.g. per pixel; default 1)")  # fmt: skip
     p.add_argument("--track", default=None, help="track name when the file holds several")
     p.add_argument("--columns", default="t,x,y",
                    help="names of the time and position columns (default t,x,y)")  # fmt: skip
-    p.add_argument("--fps", type=_float("--fps"), default=None,
+    p.add_argument("--fps", type=finite_float("--fps"), default=None,
                    help="frame rate, if the file has frame numbers but no times")  # fmt: skip
-    p.add_argument("--t-release", type=_float("--t-release"), default=None,
+    p.add_argument("--t-release", type=finite_float("--t-release"), default=None,
                    help="release time on the file's clock (default: the first frame)")  # fmt: skip
     p.add_argument("--model", choices=("sphere", "reduced"), default="sphere",
                    help="slow flow correcting kappa for amplitude (default sphere)")  # fmt: skip
@@ -126,8 +127,7 @@ def add_parser(sub, parent) -> argparse.ArgumentParser:
 
 def _check(args) -> None:
     """Every argument, before any work."""
-    from .cli import _outputs, _writable
-    from .params import check_positive
+    from ..params import check_positive
 
     check_positive("--length", args.length)
     check_positive("--g", args.g)
@@ -140,25 +140,23 @@ def _check(args) -> None:
     if not os.path.exists(args.file):
         raise ValueError(f"{args.file}: no such file")
     if args.json is not None and args.json != "-":
-        _writable("--json", args.json)
+        check_writable("--json", args.json)
     if args.plot is not None:
-        _writable("--plot", args.plot)
+        check_writable("--plot", args.plot)
         if not args.plot.lower().endswith((".png", ".pdf", ".svg")):
             raise ValueError(f"--plot {args.plot!r}: the file type must be png, pdf or svg")
-        _outputs({"--plot": args.plot}, args.force, inputs={"FILE": args.file})
+        check_outputs({"--plot": args.plot}, force=args.force, inputs={"FILE": args.file})
 
 
 def run(args) -> int:
-    """The ``analyse`` command; errors propagate to :mod:`pendulum.cli` (exit 2)."""
+    """The ``analyse`` command; errors propagate to :func:`pendulum.cli.main` (exit 2)."""
     import json
 
-    from . import lab, lab_report
-    from .cli_track import for_analyse
-    from .experiment import analyse
-    from .lab_kappa import GAMMA_RANGE
-    from .simulation import DEFAULT_GAMMA
-    from .tracker import load_csv
-    from .video import is_video
+    from ..lab import analysis, report, verdicts
+    from ..lab.kappa import GAMMA_RANGE
+    from ..lab.tracker import load_csv
+    from ..lab.video import is_video
+    from ..simulation import DEFAULT_GAMMA
 
     _check(args)
     cols = tuple(c.strip() for c in args.columns.split(","))
@@ -171,14 +169,14 @@ def run(args) -> int:
             track = for_analyse(args)
         else:
             track = load_csv(args.file, columns=cols, track=args.track, fps=args.fps)
-        mod = analyse(
+        mod = analysis.analyse(
             track.t, track.x, track.y, length=args.length, g=args.g, scale=args.scale,
             rotate=args.rotate, t_release=args.t_release, model=args.model, gamma=gamma,
             gamma_range=gamma_range,
         )  # fmt: skip
         comparison = None
         if mod.kappa is not None:
-            comparison = lab.compare(mod, exact=not args.no_exact)
+            comparison = verdicts.compare(mod, exact=not args.no_exact)
     notes = [str(w.message).splitlines()[0] for w in caught]
     if args.json is not None:
         data = mod.to_json()
@@ -198,17 +196,17 @@ def run(args) -> int:
             fh.write(text + "\n")
     print(f"pendulum analyse: {args.file} ({len(track.t)} frames)")
     print()
-    print(lab_report.summary(mod, comparison))
+    print(report.summary(mod, comparison=comparison))
     print()
-    print(lab_report.report(mod))
+    print(report.report(mod))
     if mod.kappa_budget:
         print()
-        print(lab_report.budget_parts(mod))
+        print(report.budget_parts(mod))
     for note in notes:
         print(f"note: {note}")
     if comparison is not None:
         print()
-        print(lab_report.comparison(comparison))
+        print(report.comparison(comparison))
     else:
         print(f"note: no comparison: {mod.kappa_note}")
     if args.json not in (None, "-"):
@@ -223,13 +221,14 @@ def _plot(track, mod, path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
-    from . import lab_plots, plots
-    from .experiment import record
+    from .. import plots
+    from ..lab import figures
+    from ..lab.analysis import record
 
     rec = record(track.t, track.x, track.y, mod)
     with plots.style():
         fig, axes = plots.figure(2, 2, figsize=(11, 8))
         plots.time_series(rec, axes=[axes[0, 0], axes[1, 0]])
         plots.spectrum(rec, ax=axes[0, 1], modulation=mod)
-        lab_plots.envelope(rec, mod, ax=axes[1, 1])
+        figures.envelope(rec, mod, ax=axes[1, 1])
         fig.savefig(path, dpi=110)

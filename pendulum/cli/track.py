@@ -1,13 +1,13 @@
 """Command line: ``python -m pendulum track VIDEO``.
 
-Tracks the bob through a video (:func:`pendulum.video.track_video`) and
+Tracks the bob through a video (:func:`pendulum.lab.video.track_video`) and
 writes the record in the Tracker text layout that ``python -m pendulum
-analyse`` and :func:`pendulum.tracker.load_csv` read: by default next to the
+analyse`` and :func:`pendulum.lab.load_csv` read: by default next to the
 video with the ending ``.txt``. Calibrated with ``--scale`` or a ruler in the
 frame (``--ruler`` and ``--ruler-length``), the positions are metres, else
 pixels (the file's header says which). ``analyse VIDEO --scale S`` calls
 :func:`for_analyse` to do the same without writing a file. Bad input exits
-with code 2 and one line (through :mod:`pendulum.cli`).
+with code 2 and one line (through :func:`pendulum.cli.main`).
 """
 
 from __future__ import annotations
@@ -16,6 +16,8 @@ import argparse
 import math
 import os
 import sys
+
+from .args import check_writable, finite_float
 
 EXAMPLES = """\
 examples:
@@ -50,8 +52,6 @@ def _numbers(name: str, count: int):
 
 def add_parser(sub, parent) -> argparse.ArgumentParser:
     """Register ``track`` on the sub-parsers ``sub`` of :func:`pendulum.cli.build_parser`."""
-    from .cli import _float
-
     p = sub.add_parser(
         "track",
         help="track the bob in a video: a Tracker-layout record for analyse",
@@ -63,18 +63,18 @@ def add_parser(sub, parent) -> argparse.ArgumentParser:
     )
     p.error = parent.error  # one-line errors for the sub-command too
     p.add_argument("video", metavar="VIDEO", help="the video file (MP4, MOV, ...)")
-    p.add_argument("--scale", type=_float("--scale"), default=None,
+    p.add_argument("--scale", type=finite_float("--scale"), default=None,
                    help="metres per pixel in the plane of the bob (default: pixels)")  # fmt: skip
     p.add_argument("--ruler", type=_numbers("--ruler", 4), default=None,
                    metavar="X1,Y1,X2,Y2",
                    help="two points (pixels) on a ruler in the frame")  # fmt: skip
-    p.add_argument("--ruler-length", type=_float("--ruler-length"), default=None,
+    p.add_argument("--ruler-length", type=finite_float("--ruler-length"), default=None,
                    metavar="M", help="distance between the --ruler points in metres")  # fmt: skip
     p.add_argument("--start", type=_numbers("--start", 2), default=None, metavar="X,Y",
                    help="the bob's position (pixels) in the first frame, if ambiguous")  # fmt: skip
     p.add_argument("--out", metavar="FILE", default=None,
                    help="output file (default: next to the video, ending .txt)")  # fmt: skip
-    p.add_argument("--max-lost", type=_float("--max-lost"), default=None,
+    p.add_argument("--max-lost", type=finite_float("--max-lost"), default=None,
                    help="most frames the bob may be lost in, a fraction (default 0.2)")  # fmt: skip
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(run=run)
@@ -82,8 +82,8 @@ def add_parser(sub, parent) -> argparse.ArgumentParser:
 
 
 def _scale(args) -> float | None:
-    from .params import check_positive
-    from .video import scale_from_ruler
+    from ..lab.video import scale_from_ruler
+    from ..params import check_positive
 
     if args.scale is not None and args.ruler is not None:
         raise ValueError("give either --scale or --ruler with --ruler-length, not both")
@@ -98,20 +98,18 @@ def _scale(args) -> float | None:
 
 
 def _out_path(args) -> str:
-    from .cli import _writable
-
     out = args.out
     if out is None:
         out = os.path.splitext(args.video)[0] + ".txt"
     if os.path.abspath(out) == os.path.abspath(args.video):
         raise ValueError(f"--out {out!r} is the video itself; give another file name")
-    _writable("--out", out)
+    check_writable("--out", out)
     return out
 
 
 def run(args) -> int:
-    """The ``track`` command; errors propagate to :mod:`pendulum.cli` (exit 2)."""
-    from .video import MAX_LOST, probe, track_video
+    """The ``track`` command; errors propagate to :func:`pendulum.cli.main` (exit 2)."""
+    from ..lab.video import MAX_LOST, probe, track_video
 
     scale = _scale(args)
     out = _out_path(args)
@@ -155,8 +153,8 @@ def for_analyse(args):
     """
     import warnings
 
-    from .tracker import Track
-    from .video import track_video
+    from ..lab.tracker import Track
+    from ..lab.video import track_video
 
     if args.scale == 1.0:
         raise ValueError(

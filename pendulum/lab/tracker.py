@@ -144,9 +144,9 @@ def _norm(cell: str) -> str:
 
 def load_csv(
     path,
+    *,
     columns=("t", "x", "y"),
     delimiter: str | None = None,
-    *,
     track: str | None = None,
     fps: float | None = None,
 ) -> Track:
@@ -174,7 +174,7 @@ def load_csv(
     -------
     Track
         ``(t, x, y)`` float arrays in the file's units; pass ``scale`` to
-        :func:`pendulum.experiment.analyse` if ``x, y`` are pixels. Rows with
+        :func:`pendulum.lab.analyse` if ``x, y`` are pixels. Rows with
         a blank or non-numeric cell in the wanted columns (frames the track
         has no mark in) are skipped, with a :class:`UserWarning` saying how
         many.

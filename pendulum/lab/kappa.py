@@ -1,12 +1,15 @@
-"""κ from the record's own model, and an error budget that covers the truth.
+"""κ of a filmed pendulum: from a slow flow, from the record's own model, and its error budget.
 
-:func:`pendulum.experiment.analyse` measures the lines of a filmed record.
-A slow flow evaluated at one amplitude (the record's rms amplitude) turns
-them into κ well only while the amplitude hardly changes; on the records
-students film (releases of 0.1–0.2 of the length, amplitudes that decay over
-tens of minutes) it is biased by 10–20 %. This module fits κ by **direct
-simulation** instead:
+:func:`pendulum.lab.analyse` measures the lines of a filmed record. Two ways turn
+them into κ:
 
+* :func:`infer_kappa` inverts a resonant slow flow evaluated at one amplitude
+  (the record's rms amplitude); :func:`kappa_from_detuning` and
+  :func:`kappa_2d_from_kappa` convert between the 2-D models' κ and the rod's.
+  That is good only while the amplitude hardly changes; on the records
+  students film (releases of 0.1–0.2 of the length, amplitudes that decay over
+  tens of minutes) it is biased by 10–20 %. It is the first guess, and the
+  quick look of ``windows=0``.
 * :func:`fit_kappa` simulates the record's own model — released from rest at
   the measured release amplitudes, with the measured damping, on the chosen
   surface (the sphere by default) and with the rod (the ``exact`` model, 3-D
@@ -26,7 +29,7 @@ simulation** instead:
 
 The accuracy of the fit itself is that of the simulation and of the secant
 iteration (:data:`FIT_RTOL`), far below the budget's other parts; the
-coverage study (:mod:`pendulum.studies.lab_coverage`) checks the whole on
+coverage study (:mod:`pendulum.lab.coverage`) checks the whole on
 seeded synthetic records.
 """
 
@@ -37,7 +40,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..params import check_finite, check_positive
+from ..simulation import DEFAULT_GAMMA
+from .lines import estimate_rotation, measure_lines, release_amplitudes, rms_decay, turn
+
 __all__ = [
+    "KAPPA_MODELS",
+    "KAPPA_MAX",
+    "infer_kappa",
+    "kappa_from_detuning",
+    "kappa_2d_from_kappa",
+    "slowflow_predict",
     "GAMMA_RANGE",
     "BOOTSTRAP",
     "FIT_RTOL",
@@ -72,6 +85,126 @@ BUDGET_PARTS = (
     ("model", "the rod in 3-D against its 2-D reduction"),
     ("fit", "convergence of the fit"),
 )
+
+
+#: Slow flows :func:`infer_kappa` can correct the frequencies with: the model's
+#: name and the theory registry's name of its resonant slow flow.
+KAPPA_MODELS = {"sphere": "slowflow-sphere", "reduced": "slowflow"}
+#: Largest κ :func:`infer_kappa` searches.
+KAPPA_MAX = 0.5
+
+
+def slowflow_predict(model: str):
+    """The predict function of a model's resonant slow flow, from the theory registry."""
+    from .. import theory
+
+    return theory.get(KAPPA_MODELS[model]).predict
+
+
+def kappa_from_detuning(kappa_2d: float, gamma: float | None) -> float:
+    """κ of the 3-D rod with the linear detuning of a 2-D model's ``kappa_2d``.
+
+    The 2-D models have ``ω_x² = 1 − κ``. The rod (models ``rod`` and ``exact``,
+    rod-to-bob mass ratio γ) has ``γκω⁴ − (1 + κ + γκ)ω² + 1 = 0``, so the same
+    ``ω_x`` means ``κ = (1 − ω²) / (ω² (1 + γ (1 − ω²)))``. ``gamma=None``
+    returns ``kappa_2d``.
+    """
+    if gamma is None:
+        return float(kappa_2d)
+    w2 = 1 - kappa_2d
+    return float(kappa_2d / (w2 * (1 + gamma * kappa_2d)))
+
+
+def kappa_2d_from_kappa(kappa: float, gamma: float | None) -> float:
+    """Inverse of :func:`kappa_from_detuning`: the 2-D κ with the rod's ``ω_x``."""
+    if gamma is None or kappa == 0:
+        return float(kappa)
+    a, b = gamma * kappa, -(1 + kappa + gamma * kappa)
+    w2 = 2 / (-b + math.sqrt(b * b - 4 * a)) if a > 0 else -1 / b
+    return float(1 - w2)
+
+
+def infer_kappa(delta_sigma, sigma_y, x0, y0, *, model="sphere", gamma=DEFAULT_GAMMA) -> float:
+    """κ from measured frequencies, corrected by a resonant slow flow.
+
+    Finds the 2-D κ for which the slow flow of ``model``, released at
+    ``(x0, y0)``, has the measured ratio ``Δσ/σ_y`` (a ratio of measured
+    frequencies, so an error in the length or in ``g`` cancels), then turns
+    it into the rod's κ with :func:`kappa_from_detuning`. The slow flow holds
+    the amplitude-dependent shifts of both lines, which a first-order formula
+    such as the paper's Eq. (40) gets wrong at the amplitudes of a real
+    experiment.
+
+    Parameters
+    ----------
+    delta_sigma, sigma_y : float
+        Measured ``σ_y − σ_x`` and ``σ_y`` (any common unit), ``Δσ > 0``.
+    x0, y0 : float
+        Release amplitudes in units of ``l`` (at the amplitude the record
+        measures: the release times the rms decay factor), both ``> 0``.
+    model : {"sphere", "reduced"}
+        Whose slow flow (keyword-only).
+    gamma : float or None
+        See :func:`kappa_from_detuning`.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        If no κ in ``[0, KAPPA_MAX]`` gives the measured ratio.
+    """
+    from scipy.optimize import brentq
+
+    if model not in KAPPA_MODELS:
+        raise ValueError(
+            f"model must be one of {', '.join(map(repr, KAPPA_MODELS))}; got {model!r}"
+        )
+    delta_sigma, sigma_y = (
+        check_finite("delta_sigma", delta_sigma),
+        check_positive("sigma_y", sigma_y),
+    )
+    x0, y0 = check_positive("x0", abs(x0)), check_positive("y0", abs(y0))
+    target = abs(delta_sigma) / sigma_y
+    predict = slowflow_predict(model)
+
+    def gap(k2):
+        m = predict(k2, x0, y0)
+        return abs(m.delta_sigma) / m.sigma_y - target
+
+    start = min(2 * target, 0.4 * KAPPA_MAX)  # kappa ≈ 2 Δσ at small amplitude
+    k2 = _secant(gap, start, 1.05 * start, target)
+    if k2 is None:
+        lo, hi = 1e-7, KAPPA_MAX
+        if gap(lo) > 0 or gap(hi) < 0:
+            raise ValueError(
+                f"no kappa in [0, {KAPPA_MAX:g}] gives the measured Δσ/σ_y = {target:.4g} with "
+                f"the {model} slow flow released at ({x0:.3g}, {y0:.3g}); check the length and "
+                "that the record holds the two main lines"
+            )
+        k2 = brentq(gap, lo, hi, xtol=1e-10, rtol=1e-10)
+    return kappa_from_detuning(k2, gamma)
+
+
+def _secant(f, a, b, scale, tol=1e-9, max_iter=12):
+    """Root of ``f`` by the secant method from ``a, b``; None if it leaves ``(0, KAPPA_MAX)``.
+
+    The slow flow's Δσ is nearly linear in κ, so a few steps suffice; each step is
+    one slow-flow prediction, far fewer than bisection needs.
+    """
+    fa, fb = f(a), f(b)
+    for _ in range(max_iter):
+        if fb == fa:
+            return None
+        a, fa, b = b, fb, b - fb * (b - a) / (fb - fa)
+        if not 0 < b < KAPPA_MAX:
+            return None
+        fb = f(b)
+        if abs(fb) <= tol * scale or abs(b - a) <= 1e-12:
+            return b
+    return None
 
 
 def record_model(model: str, gamma: float | None) -> str:
@@ -137,7 +270,7 @@ _RUNS: dict = {}
 
 
 def _run(kappa, release, damping, shift, duration, model, gamma, dt):
-    from .simulation import simulate
+    from ..simulation import simulate
 
     step = 1.0 / _FIT_SAMPLING if dt is None else dt
     t_max = shift + duration
@@ -151,9 +284,7 @@ def _run(kappa, release, damping, shift, duration, model, gamma, dt):
 
 
 def _ratio(tau, x, y, n_lines, method):
-    from .experiment import _lines
-
-    num = _lines(tau, x - x.mean(), y - y.mean(), n_lines, method, float(tau[1] - tau[0]))
+    num = measure_lines(tau, x - x.mean(), y - y.mean(), n_lines, method, float(tau[1] - tau[0]))
     if num.delta_sigma is None or num.sigma_y is None:
         return None, num
     return abs(num.delta_sigma) / num.sigma_y, num
@@ -181,7 +312,7 @@ def fit_kappa(ratio, release, damping, shift, duration, *, start, model="sphere"
     gamma : float or None
         Rod-to-bob mass ratio, or None for a 2-D apparatus.
     n_lines, method
-        As in :func:`pendulum.experiment.analyse`.
+        As in :func:`pendulum.lab.analyse`.
     slope : float, optional
         ``d(ratio)/dκ`` if known (a refit after :func:`refine_release`): the
         first step is then a Newton step.
@@ -248,8 +379,8 @@ def refine_release(fit, release, measured, *, damping, shift, duration, gamma, a
     exchanges energy and decays (a line's side line beats within the fitted
     swings; the tilt estimate leans with the decay). The fitted model, released
     at ``release`` with no tilt, is put through the same steps
-    (:func:`pendulum.experiment.estimate_rotation` when the tilt was
-    estimated, then :func:`pendulum.experiment.release_amplitudes`); the
+    (:func:`pendulum.lab.lines.estimate_rotation` when the tilt was
+    estimated, then :func:`pendulum.lab.lines.release_amplitudes`); the
     difference between what they give and ``release`` is the pipeline's bias,
     and the returned release is ``release + (measured − what the model gives)``.
 
@@ -257,14 +388,12 @@ def refine_release(fit, release, measured, *, damping, shift, duration, gamma, a
     estimator finds on the untilted model (radians; 0 when the tilt was given),
     to be taken off the record's estimated tilt.
     """
-    from .experiment import _turn, estimate_rotation, release_amplitudes
-
     tau, x, y = _simulate_record(fit.kappa, release, damping, shift, duration, fit.model, gamma)
     x, y = x - x.mean(), y - y.mean()
     rot = 0.0
     if auto_rotation:
         rot, _ = estimate_rotation(tau, x, y, damping=damping, n_lines=n_lines, method=method)
-        x, y = _turn(x, y, rot)
+        x, y = turn(x, y, rot)
     _, num = _ratio(tau, x, y, n_lines, method)
     seen = release_amplitudes(tau, x, y, num, damping=damping, shift=shift)
     out = tuple(float(r + (m - s)) for r, m, s in zip(release, measured, seen, strict=True))
@@ -328,9 +457,7 @@ def window_scatter(fit, rows, *, release, damping, shift, duration, gamma, n_lin
 
 def _slowflow_kappa(ratio, release, damping, shift, duration, model, gamma):
     """κ from the slow flow at the record's rms amplitude (the old estimate; for slopes)."""
-    from .experiment import _rms_decay, infer_kappa
-
-    rms = _rms_decay(damping, shift, shift + duration)
+    rms = rms_decay(damping, shift, shift + duration)
     return infer_kappa(ratio, 1.0, release[0] * rms, release[1] * rms, model=model,
                        gamma=gamma)  # fmt: skip
 
@@ -345,10 +472,10 @@ def kappa_budget(fit, *, release, release_error, damping, damping_error, shift, 
     (``∂κ/∂x0``, ``∂κ/∂y0``, ``∂κ/∂damping``, by finite differences), which
     carry the fitted model's dependence on those inputs to a few per cent of
     the slopes themselves; the ``gamma`` part is half the spread of κ over
-    ``gamma_range`` at the measured detuning (:func:`pendulum.experiment.
-    kappa_from_detuning`); the ``model`` part is the change of κ if the rod
-    is reduced to 2-D (one simulation of the 2-D surface model at the rod's
-    detuning); ``noise`` is the parametric bootstrap.
+    ``gamma_range`` at the measured detuning (:func:`kappa_from_detuning`);
+    the ``model`` part is the change of κ if the rod is reduced to 2-D (one
+    simulation of the 2-D surface model at the rod's detuning); ``noise`` is the
+    parametric bootstrap.
 
     Returns
     -------
@@ -357,8 +484,6 @@ def kappa_budget(fit, *, release, release_error, damping, damping_error, shift, 
         quadrature, and the bootstrap's standard error of the modulation
         period T (units of ``1/ω_y``; NaN if it failed).
     """
-    from .experiment import kappa_2d_from_kappa, kappa_from_detuning
-
     parts: dict[str, float] = {}
     sd, period_sd = _bootstrap(fit, release, damping, shift, duration, dt, gamma, noise, n_lines,
                        method, seed)  # fmt: skip

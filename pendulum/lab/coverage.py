@@ -1,11 +1,11 @@
 """Do the lab's error bars cover the truth? A coverage study on seeded synthetic records.
 
-Each record is made with :func:`pendulum.experiment.synthetic_measurement`
+Each record is made with :func:`pendulum.lab.synthetic_measurement`
 from the ``exact`` model (3-D rod on the sphere) — the records students film:
 κ from 0.005 to 0.05, releases up to ``(0.1, 0.2)`` of the length, amplitudes
 that e-fold in 10 to 60 minutes, films of 6 to 20 minutes, camera tilts of
 either sign up to 5°, 0.5 to 2 mm of tracking noise, a rod mass ratio γ the
-analysis does not know — and analysed by :func:`pendulum.experiment.analyse`
+analysis does not know — and analysed by :func:`pendulum.lab.analyse`
 with its defaults, as a student would. The study reports, per record, the
 found κ, its error bar and the *pull* ``(κ_found − κ_true) / error``.
 
@@ -22,6 +22,9 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
+
+from .analysis import analyse
+from .synthetic import synthetic_measurement
 
 __all__ = [
     "RANGES",
@@ -147,19 +150,19 @@ def _expected_periods(kappa, x0, y0, film_s, length, g=9.81):
     return 0.0 if not T else film_s * math.sqrt(g / length) / T
 
 
-def draw_records(n: int, *, seed: int = 2026) -> list[dict]:
-    """``n`` record settings drawn from :data:`RANGES` by a seeded generator.
+def draw_records(n_records: int, *, seed: int = 2026) -> list[dict]:
+    """``n_records`` record settings drawn from :data:`RANGES` by a seeded generator.
 
     A draw whose record would span fewer than :data:`MIN_DRAWN_PERIODS`
     modulation periods (by the sphere's slow flow at the release) is drawn
     again; the sequence depends only on ``seed``, so record ``k`` of a study
-    of ``n`` is record ``k`` of any longer one.
+    of ``n_records`` is record ``k`` of any longer one.
     """
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise ValueError(f"n must be an integer >= 1 (records); got {n!r}")
+    if isinstance(n_records, bool) or not isinstance(n_records, (int, np.integer)) or n_records < 1:
+        raise ValueError(f"n_records must be an integer >= 1; got {n_records!r}")
     rng = np.random.default_rng(seed)
     out = []
-    while len(out) < n:
+    while len(out) < n_records:
         lo, hi = RANGES["kappa"]
         kappa = float(math.exp(rng.uniform(math.log(lo), math.log(hi))))
         x0 = float(rng.uniform(*RANGES["x0"]))
@@ -180,8 +183,6 @@ def draw_records(n: int, *, seed: int = 2026) -> list[dict]:
 
 
 def _one(s: dict) -> CoverageRecord:
-    from ..experiment import analyse, synthetic_measurement
-
     omega_y = math.sqrt(9.81 / s["length_m"])
     m = synthetic_measurement(
         s["kappa"], s["x0"], s["y0"], length=s["length_m"], duration_s=60 * s["film_min"],
@@ -202,15 +203,15 @@ def _one(s: dict) -> CoverageRecord:
                           mod.kappa_error / s["kappa"], dict(mod.kappa_budget))  # fmt: skip
 
 
-def coverage(n: int = 30, *, seed: int = 2026, progress: bool = False) -> Coverage:
-    """Analyse ``n`` seeded synthetic records and count how often the error bar covers κ.
+def coverage(*, n_records: int = 30, seed: int = 2026, progress: bool = False) -> Coverage:
+    """Analyse ``n_records`` seeded synthetic records and count how often the error bar covers κ.
 
     Parameters
     ----------
-    n : int
-        Records (the first ``n`` of :func:`draw_records` with ``seed``).
+    n_records : int
+        Records (the first ``n_records`` of :func:`draw_records` with ``seed``).
     seed : int
-        Seed of the draw (keyword-only, like the rest).
+        Seed of the draw.
     progress : bool
         Show a progress bar (each record takes several seconds).
 
@@ -221,7 +222,7 @@ def coverage(n: int = 30, *, seed: int = 2026, progress: bool = False) -> Covera
     from ..progress import track
 
     start = time.perf_counter()
-    records = tuple(_one(s) for s in track(draw_records(n, seed=seed), enabled=progress,
+    records = tuple(_one(s) for s in track(draw_records(n_records, seed=seed), enabled=progress,
                                             desc="coverage study", unit="record"))  # fmt: skip
     return summarise(records, seconds=time.perf_counter() - start)
 

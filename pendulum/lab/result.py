@@ -1,4 +1,4 @@
-"""The typed result of :func:`pendulum.experiment.analyse`.
+"""The typed result of :func:`pendulum.lab.analyse`.
 
 A :class:`MeasuredModulation` *is* a :class:`~pendulum.records.Modulation`
 (the paper's fields σ_x, σ_y, Δσ, ζ, T compare field by field with every
@@ -15,7 +15,7 @@ import math
 from dataclasses import dataclass, field, fields
 from typing import Any
 
-from .records import MODULATION_FIELDS, Modulation
+from ..records import MODULATION_FIELDS, Modulation
 
 __all__ = ["MeasuredModulation", "UNITS"]
 
@@ -35,7 +35,7 @@ UNITS = {
 
 @dataclass(frozen=True, kw_only=True)
 class MeasuredModulation(Modulation):
-    """A filmed record measured by :func:`pendulum.experiment.analyse`.
+    """A filmed record measured by :func:`pendulum.lab.analyse`.
 
     The :class:`~pendulum.records.Modulation` fields are dimensionless (units
     of ``ω_y``, periods of ``1/ω_y``). The rest:
@@ -45,10 +45,10 @@ class MeasuredModulation(Modulation):
     kappa, kappa_error : float or None
         κ of the record's model (the rod's κ with a rod, the 2-D κ with
         ``gamma=None``), fitted by direct simulation
-        (:func:`pendulum.lab_kappa.fit_kappa`), and its standard error: the
+        (:func:`pendulum.lab.kappa.fit_kappa`), and its standard error: the
         parts of ``kappa_budget`` in quadrature.
     kappa_budget : dict
-        κ's error by part (absolute), keys of :data:`pendulum.lab_kappa.BUDGET_PARTS`.
+        κ's error by part (absolute), keys of :data:`pendulum.lab.kappa.BUDGET_PARTS`.
     kappa_method, kappa_note : str
         How κ was found; why it is missing, if it is.
     kappa_slowflow : float or None

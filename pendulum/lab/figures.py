@@ -8,7 +8,7 @@ kind, an optional ``ax=``, returns ``(fig, ax)``, never ``plt.show()``):
 * :func:`coverage` — the lab's coverage study: each record's error in units of its
   error bar, and the error bars' size;
 * :func:`error_map` — a heat map of one theory's relative error in T from
-  :func:`pendulum.lab.error_map`, with the curves where the paper's non-resonant
+  :func:`pendulum.lab.verdicts.error_map`, with the curves where the paper's non-resonant
   denominators vanish.
 """
 
@@ -19,25 +19,24 @@ import math
 import numpy as np
 from matplotlib.patches import Rectangle as mpl_rect
 
-from .lab import ErrorMap
-from .lab_result import MeasuredModulation
-from .labels import COMPONENT_COLORS, SOURCE_LABELS
-from .plots.style import axes_or_new, styled, tidy
-from .records import Trajectory
+from ..labels import COMPONENT_COLORS, SOURCE_LABELS
+from ..plots.style import axes_or_new, styled, tidy
+from ..records import Trajectory
+from .analysis import amplitude_envelope
+from .result import MeasuredModulation
+from .verdicts import ErrorMap
 
 __all__ = ["envelope", "error_map", "coverage"]
 
 
 @styled
-def envelope(record: Trajectory, measurement: MeasuredModulation, ax=None):
-    """Amplitudes of x and y of a measured record (:func:`pendulum.experiment.record`).
+def envelope(record: Trajectory, measurement: MeasuredModulation, *, ax=None):
+    """Amplitudes of x and y of a measured record (:func:`pendulum.lab.record`).
 
     The two amplitudes exchange energy with the modulation period and decay
     together; the dashed line is the total amplitude of the first window times
     ``exp(−damping ω_y t)`` with the fitted damping.
     """
-    from .experiment import amplitude_envelope
-
     fig, ax = axes_or_new(ax, figsize=(6.0, 3.2))
     omega = measurement.omega_y
     tc, ax_, ay_ = amplitude_envelope(record)
@@ -59,7 +58,7 @@ def envelope(record: Trajectory, measurement: MeasuredModulation, ax=None):
 
 
 @styled
-def error_map(result: ErrorMap, theory: str, ax=None, limit: float = 0.3):
+def error_map(result: ErrorMap, theory: str, *, ax=None, limit: float = 0.3):
     """Heat map of ``theory``'s relative error in T over κ × release amplitude.
 
     Colours run from −``limit`` to +``limit`` on a symmetric logarithmic scale
@@ -145,8 +144,8 @@ def _percent():
 
 
 @styled
-def coverage(result, axes=None):
-    """The coverage study (:mod:`pendulum.studies.lab_coverage`): do the error bars cover κ?
+def coverage(result, *, axes=None):
+    """The coverage study (:mod:`pendulum.lab.coverage`): do the error bars cover κ?
 
     Left: each record's pull ``(κ_found − κ_true)/error`` against the modulation
     periods it spans, with the bands of 2 and 3 error bars. Right: the error bar
