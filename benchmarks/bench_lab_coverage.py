@@ -1,6 +1,6 @@
 """Benchmark and study: do the lab's error bars cover the truth? (issue 22)
 
-Analyses the 30 seeded synthetic records of :mod:`pendulum.studies.lab_coverage`
+Analyses the 30 seeded synthetic records of :mod:`pendulum.lab.coverage`
 (the exact model, κ 0.005–0.05, releases up to (0.1, 0.2), amplitudes e-folding
 in 10–60 min, films of 6–20 min, tilts up to ±5°, 0.5–2 mm of noise) and prints
 the fraction within 2 and 3 error bars, the largest relative error bar on
@@ -21,7 +21,7 @@ import os
 import sys
 from pathlib import Path
 
-from pendulum.studies.lab_coverage import STORED, TARGETS, coverage
+from pendulum.lab.coverage import STORED, TARGETS, coverage
 
 
 def main(argv):
@@ -29,7 +29,7 @@ def main(argv):
     n = int(next((a for a in argv if a.isdigit()), 8 if in_ci else 30))
     if n < 30:
         print(f"a subset: the first {n} of the 30 records (the full study: N = 30)")
-    c = coverage(n, progress=True)
+    c = coverage(n_records=n, progress=True)
     print(f"{n} records in {c.seconds:.0f} s ({c.seconds / n:.1f} s per record)")
     print(f"truth within 2 error bars: {100 * c.within_2:.0f} %  (target >= "
           f"{100 * TARGETS['within_2']:.0f} %)")  # fmt: skip

@@ -32,8 +32,8 @@ from pathlib import Path
 
 import numpy as np
 
-from pendulum import video
-from pendulum.video_render import render_pendulum
+from pendulum.lab import video
+from pendulum.lab.video_render import render_pendulum
 
 FPS = 30.0
 TEN_MINUTES = 600.0

@@ -19,8 +19,7 @@ import math
 import sys
 from pathlib import Path
 
-from pendulum.experiment import synthetic_measurement
-from pendulum.tracker import write_tracker
+from pendulum.lab import synthetic_measurement, write_tracker
 
 #: The truth. Lengths in m, times in s, angles in rad; kappa, gamma, damping,
 #: x0, y0 dimensionless as in the paper (x0, y0 in units of the length).
@@ -52,7 +51,7 @@ def make(path, **changes) -> Path:
     truth = {**settings, "offset": list(settings["offset"])}
     comments = [
         "SYNTHETIC DATA - not a measurement: simulated by scripts/make_synthetic_tracker.py",
-        "(pendulum.experiment.synthetic_measurement, exact model with damping) and written",
+        "(pendulum.lab.synthetic_measurement, exact model with damping) and written",
         "in Tracker's text layout. The camera frame is turned by 'rotate' (rad) from the rod's.",
         "truth: " + json.dumps(truth, sort_keys=True),
     ]

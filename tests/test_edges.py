@@ -329,6 +329,6 @@ def test_numbers_in_messages_print_plainly(tmp_path):
 
 
 def test_the_plain_number_filter():
-    from pendulum.cli import _plain_numbers
+    from pendulum.cli.args import plain_numbers
 
-    assert _plain_numbers("got np.float64(0.0) and np.int64(3)") == "got 0.0 and 3"
+    assert plain_numbers("got np.float64(0.0) and np.int64(3)") == "got 0.0 and 3"

@@ -125,7 +125,7 @@ def test_solution_passes(exercise_id, capsys, custom_answers):
 @pytest.fixture(scope="module")
 def custom_answers():
     """Right answers that need a computation (the exercises whose answer is a record)."""
-    from pendulum import experiment, multiscale, slowflow, tracker
+    from pendulum import lab, multiscale, slowflow
 
     out = {}
     # 5.6: period_table([0.01, 0.05], 0.03, 0.06), written here independently
@@ -138,8 +138,8 @@ def custom_answers():
         "paper": np.array([multiscale.predict(k, 0.03, 0.06).period for k in ks]),
         "slowflow": np.array([slowflow.predict(k, 0.03, 0.06).period for k in ks]),
     }
-    track = tracker.load_csv(data.path("synthetic_tracker.txt"))
-    out["7.6"] = experiment.analyse(
+    track = lab.load_csv(data.path("synthetic_tracker.txt"))
+    out["7.6"] = lab.analyse(
         track.t, track.x, track.y, length=1.0, g=9.81, rotate=math.radians(2.0), t_release=-1.5
     )
     rig = pendulum.Params(l=1.0, m=0.25, k=0.1 * 9.81 / 0.02, M_star=0.025)
@@ -311,14 +311,14 @@ def test_stored_tilt_is_the_synthetic_records_truth():
     """8.2's reference: the tilt the generator wrote into the record, and analyse finds it."""
     import json
 
-    from pendulum import experiment, tracker
+    from pendulum import lab
 
     path = data.path("synthetic_tracker.txt")
     line = next(x for x in path.read_text().splitlines() if x.startswith("# truth: "))
     truth = json.loads(line.removeprefix("# truth: "))
     assert math.isclose(math.degrees(truth["rotate"]), S["synthetic_tilt_deg"], rel_tol=1e-9)
-    track = tracker.load_csv(path)
-    found = experiment.analyse(track.t, track.x, track.y, length=1.0, windows=0)
+    track = lab.load_csv(path)
+    found = lab.analyse(track.t, track.x, track.y, length=1.0, windows=0)
     assert abs(math.degrees(found.rotation) - S["synthetic_tilt_deg"]) < 0.1
 
 

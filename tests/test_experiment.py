@@ -1,4 +1,4 @@
-"""pendulum.experiment: measured data in seconds and metres back to the paper's units.
+"""pendulum.lab.analyse: measured data in seconds and metres back to the paper's units.
 
 The reference is always :func:`pendulum.modulation` of a simulation, measured in the
 dimensionless units directly; the data handed to :func:`analyse` are that simulation
@@ -15,8 +15,8 @@ import pytest
 
 import pendulum
 from pendulum import slowflow
-from pendulum.experiment import Measurement, load_csv, synthetic_measurement
-from pendulum.experiment import analyse as _analyse
+from pendulum.lab import Measurement, load_csv, synthetic_measurement
+from pendulum.lab import analyse as _analyse
 
 # The lines and fields, without the sub-window error bars (tests/test_lab_recovery.py
 # checks those): a quarter of the cost.

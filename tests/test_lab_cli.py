@@ -14,9 +14,8 @@ import warnings
 import numpy as np
 import pytest
 
-from pendulum import cli, data, lab, lab_report
-from pendulum.experiment import analyse
-from pendulum.tracker import load_csv, write_tracker
+from pendulum import cli, data, lab
+from pendulum.lab import analyse, load_csv, report, write_tracker
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DATASET = data.path("synthetic_tracker.txt")
@@ -136,13 +135,13 @@ def test_done_when_command(tmp_path):
 
 def test_report_and_tables_render(track):
     mod = analyse(track.t, track.x, track.y, length=1.0, windows=0)
-    rep = lab_report.report(mod)
+    rep = report.report(mod)
     html = rep._repr_html_()
     assert "<thead>" in html and "κ" in html and "camera tilt" in str(rep)
     cmp = lab.compare(mod, exact=False)
     assert [r.source for r in cmp.rows] == ["experiment", "multiscale", "slowflow",
                                             "slowflow-sphere"]  # fmt: skip
-    text = str(lab_report.comparison(cmp))
+    text = str(report.comparison(cmp))
     assert "no error bar" in text  # windows=0: said, not hidden
     with pytest.raises(ValueError, match="source must be one of"):
         cmp.row("numerics")

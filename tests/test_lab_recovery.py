@@ -21,8 +21,7 @@ import pytest
 
 import pendulum
 from pendulum import data
-from pendulum.experiment import analyse
-from pendulum.tracker import load_csv
+from pendulum.lab import analyse, load_csv
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DATASET = data.path("synthetic_tracker.txt")

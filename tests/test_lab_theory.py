@@ -15,7 +15,7 @@ import pytest
 
 import pendulum
 from pendulum import lab
-from pendulum.experiment import infer_kappa, kappa_2d_from_kappa, kappa_from_detuning
+from pendulum.lab import infer_kappa, kappa_2d_from_kappa, kappa_from_detuning
 from pendulum.spectral import peaks
 
 
@@ -75,7 +75,7 @@ def test_error_map_small_grid():
 
 
 def test_error_budget_shares():
-    b = lab.error_budget([(0.01, 0.03, 0.06)], gamma=0.1)
+    b = lab.error_budget(points=[(0.01, 0.03, 0.06)], gamma=0.1)
     (row,) = b.rows
     p, s = row.periods, row.shares
     # the rod's reduction: about -(1 - gamma) kappa (DESIGN.md)

@@ -22,9 +22,14 @@ import numpy as np
 import pytest
 
 from pendulum import cli, data, lab
-from pendulum.experiment import MAX_SAMPLES, analyse, synthetic_measurement
-from pendulum.lab_result import MeasuredModulation
-from pendulum.tracker import load_csv, write_tracker
+from pendulum.lab import (
+    MAX_SAMPLES,
+    MeasuredModulation,
+    analyse,
+    load_csv,
+    synthetic_measurement,
+    write_tracker,
+)
 
 DATASET = data.path("synthetic_tracker.txt")
 L = 1.0
@@ -86,9 +91,9 @@ def test_done_when_damped_large_release(tmp_path):
 def test_coverage_subset():
     """The first records of the seeded coverage study: the truth within 2σ (3σ in all) and
     error bars of at most 8 % where a record spans 3 modulation periods."""
-    from pendulum.studies.lab_coverage import TARGETS, coverage, stored
+    from pendulum.lab.coverage import TARGETS, coverage, stored
 
-    c = coverage(3)
+    c = coverage(n_records=3)
     # the copy chapter 8 draws is what the code computes (its first records, again)
     kept = stored().records[:3]
     assert [r.settings for r in kept] == [r.settings for r in c.records]
@@ -104,11 +109,11 @@ def test_coverage_subset():
 @pytest.mark.slow
 def test_coverage_full():
     """The whole study (30 records, several minutes)."""
-    from pendulum.studies.lab_coverage import coverage
+    from pendulum.lab.coverage import coverage
 
     if os.environ.get("PENDULUM_FULL_COVERAGE") != "1":
         pytest.skip("set PENDULUM_FULL_COVERAGE=1 (or run benchmarks/bench_lab_coverage.py)")
-    c = coverage(30)
+    c = coverage(n_records=30)
     assert c.within_2 >= 0.9 and c.within_3 == 1.0 and c.passed
 
 
@@ -259,4 +264,4 @@ def test_chirp_never_an_internal_error():
 )  # fmt: skip
 def test_error_budget_validates(points, phrase):
     with pytest.raises(ValueError, match=phrase):
-        lab.error_budget(points)
+        lab.error_budget(points=points)

@@ -14,14 +14,13 @@ PKG = Path(__file__).resolve().parents[1] / "pendulum"
 #: Layer of each top-level module or subpackage (see CONTRIBUTING.md).
 LAYERS = {
     **dict.fromkeys(("records", "params", "models", "lagrangian", "labels", "paper"), 0),
-    **dict.fromkeys(("progress", "errata", "tracker", "data", "video", "naff", "precomputed"), 0),
-    "lab_result": 0,
+    **dict.fromkeys(("progress", "errata", "data", "naff", "precomputed"), 0),
     **dict.fromkeys(("simulation", "spectral"), 1),
     **dict.fromkeys(("theory", "multiscale", "slowflow", "surfaces"), 2),
-    **dict.fromkeys(("studies", "experiment", "explorer", "exercises", "lab", "static_frames"), 3),
-    **dict.fromkeys(("video_render", "lab_kappa"), 3),
-    **dict.fromkeys(("plots", "tables", "widgets", "_raster", "lab_plots", "lab_report"), 4),
-    **dict.fromkeys(("cli", "cli_analyse", "cli_track", "__main__"), 5),
+    **dict.fromkeys(("studies", "explorer", "exercises", "static_frames"), 3),
+    **dict.fromkeys(("plots", "tables", "widgets", "_raster"), 4),
+    "lab": 5,
+    **dict.fromkeys(("cli", "__main__"), 6),
 }
 
 

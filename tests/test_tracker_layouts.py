@@ -8,8 +8,8 @@ import warnings
 import numpy as np
 import pytest
 
-from pendulum.experiment import load_csv as load_from_experiment
-from pendulum.tracker import load_csv
+from pendulum.lab import load_csv as load_from_lab
+from pendulum.lab.tracker import load_csv
 
 FIXTURES = pathlib.Path(__file__).parent / "fixtures" / "tracker"
 
@@ -45,8 +45,8 @@ def test_layout_loads_to_the_same_numbers(name):
     np.testing.assert_array_equal(tr.y, Y)
 
 
-def test_experiment_reexports_the_loader():
-    assert load_from_experiment is load_csv
+def test_lab_reexports_the_loader():
+    assert load_from_lab is load_csv
 
 
 @pytest.mark.parametrize("name", ["multi_new_form.txt", "multi_shared_time.txt"])

@@ -1,6 +1,6 @@
 """Tracking the bob in a video (issue 25), checked on rendered videos of known truth.
 
-The videos are rendered at test time (:mod:`pendulum.video_render`: a shaded sphere on a
+The videos are rendered at test time (:mod:`pendulum.lab.video_render`: a shaded sphere on a
 cluttered floor, the string, motion blur, sensor noise, a lighting drift, H.264 in MP4)
 from positions we choose, so the truth is independent of the tracker: the time stamps
 written, and the bob's centre in pixels. Targets: 0.3 px rms on the clean render, 1 px
@@ -20,9 +20,9 @@ import pytest
 av = pytest.importorskip("av")
 
 from pendulum import cli  # noqa: E402
-from pendulum.tracker import load_csv  # noqa: E402
-from pendulum.video import frames, probe, scale_from_ruler, track_video  # noqa: E402
-from pendulum.video_render import render_pendulum, render_video  # noqa: E402
+from pendulum.lab.tracker import load_csv  # noqa: E402
+from pendulum.lab.video import frames, probe, scale_from_ruler, track_video  # noqa: E402
+from pendulum.lab.video_render import render_pendulum, render_video  # noqa: E402
 
 #: A short swing: kappa 0.05, released at (0.05, 0.1) l, l = 1 m, 2 mm per pixel.
 SWING = dict(kappa=0.05, x0=0.05, y0=0.1)

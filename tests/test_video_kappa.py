@@ -18,9 +18,8 @@ import pytest
 pytest.importorskip("av")
 
 from pendulum import cli  # noqa: E402
-from pendulum.experiment import analyse  # noqa: E402
-from pendulum.tracker import load_csv  # noqa: E402
-from pendulum.video_render import render_pendulum  # noqa: E402
+from pendulum.lab import analyse, load_csv  # noqa: E402
+from pendulum.lab.video_render import render_pendulum  # noqa: E402
 
 KAPPA, X0, Y0, SCALE = 0.05, 0.03, 0.06, 2e-3
 
@@ -63,16 +62,16 @@ def test_track_then_analyse_and_analyse_video(video, tmp_path, capsys, monkeypat
     assert abs(k - truth) <= err  # the tracker adds less than the error bar
 
     # analyse VIDEO: the same numbers without the file in between
-    import pendulum.experiment as experiment
+    from pendulum.lab import analysis
 
     seen = []
-    real = experiment.analyse
+    real = analysis.analyse
 
     def spy(*args, **kw):
         seen.append(real(*args, **kw))
         return seen[-1]
 
-    monkeypatch.setattr(experiment, "analyse", spy)
+    monkeypatch.setattr(analysis, "analyse", spy)
     capsys.readouterr()
     code = cli.main(["analyse", video.path, "--length", "1", "--scale", str(SCALE), "--no-exact"])
     assert code == 0, capsys.readouterr().err

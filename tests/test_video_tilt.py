@@ -1,6 +1,6 @@
 """A camera not square to the plane of motion (issue 25, "Calibration"): what its tilt does.
 
-The statement of :mod:`pendulum.video` (*Camera tilt*): a tilt β maps the plane onto the
+The statement of :mod:`pendulum.lab.video` (*Camera tilt*): a tilt β maps the plane onto the
 image by a constant linear map (scales differing by cos β) plus a keystone of relative size
 (r/D) tan β (checked against the expansion of the pinhole camera, done independently
 here); the errors it causes in κ and T are of order 1 − cos β ≈ β²/2. Checked on an
@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 
 import pendulum
-from pendulum.experiment import analyse
-from pendulum.video import tilted_camera
+from pendulum.lab import analyse
+from pendulum.lab.video import tilted_camera
 
 KAPPA, X0, Y0, LENGTH, FPS, DURATION = 0.05, 0.03, 0.06, 1.0, 15.0, 180.0
 

@@ -17,10 +17,10 @@ from __future__ import annotations
 import math
 
 from .. import paper
-from .verdicts import BUDGET_STEPS, Budget, Comparison
-from .result import MeasuredModulation
 from ..labels import FIELD_SYMBOLS
 from ..tables import Table, format_value, table
+from .result import MeasuredModulation
+from .verdicts import BUDGET_STEPS, Budget, Comparison
 
 __all__ = ["report", "summary", "budget_parts", "comparison", "budget", "plus_minus", "ADVICE"]
 

@@ -28,6 +28,7 @@ from typing import Any
 
 import numpy as np
 
+from ..labels import source_label
 from ..simulation import DEFAULT_GAMMA, simulate, simulate_many
 from .analysis import analyse
 from .result import MeasuredModulation
@@ -170,7 +171,7 @@ def compare(
     T = float(measurement.period)
     err = m.errors.get("period")
     rows = [
-        ComparisonRow("experiment", _label("experiment"), T, T / omega_y, 0.0, 0.0,
+        ComparisonRow("experiment", source_label("experiment"), T, T / omega_y, 0.0, 0.0,
                       "" if err else "no error bar (analysed with windows=0)")
     ]  # fmt: skip
     for name in theories:
@@ -184,7 +185,7 @@ def compare(
         rows.append(_row(name, th.label, Tp, T, omega_y, err, note))
     if exact:
         Te, note = _exact_period(measurement)
-        rows.append(_row("exact", _label("exact"), Te, T, omega_y, err, note))
+        rows.append(_row("exact", source_label("exact"), Te, T, omega_y, err, note))
     return Comparison(
         rows=tuple(rows), kappa=kappa, release=release, amplitudes=(a, b), period_error=err,
         meta={"gamma": m.gamma, "model": m.model, "omega_y": omega_y},
@@ -198,12 +199,6 @@ def _check_measurement(measurement) -> None:
             f"returns; got {type(measurement).__name__} with source "
             f"{getattr(measurement, 'source', None)!r}"
         )
-
-
-def _label(source: str) -> str:
-    from ..labels import SOURCE_LABELS
-
-    return SOURCE_LABELS.get(source, source)
 
 
 def _exact_period(measurement: MeasuredModulation) -> tuple[float | None, str]:
