@@ -314,7 +314,7 @@ def render_pendulum(
     kappa, x0, y0, length, model, gamma, damping, g
         As in :func:`pendulum.simulate` (``length`` in m).
     duration_s, fps : float
-        Length and frame rate of the film.
+        Length of the film in seconds, and its frame rate (frames per second).
     scale : float
         Metres per pixel, ``> 0``.
     width, height : int
