@@ -14,15 +14,14 @@ PKG = Path(__file__).resolve().parents[1] / "pendulum"
 #: Layer of each top-level module or subpackage (see CONTRIBUTING.md).
 LAYERS = {
     **dict.fromkeys(("records", "params", "models", "lagrangian", "labels", "paper"), 0),
-    **dict.fromkeys(("progress", "errata", "tracker", "data", "video", "naff", "precomputed"), 0),
-    "lab_result": 0,
+    **dict.fromkeys(("progress", "errata", "data", "naff", "precomputed"), 0),
     **dict.fromkeys(("simulation", "spectral"), 1),
     **dict.fromkeys(("theory", "multiscale", "slowflow", "surfaces"), 2),
-    **dict.fromkeys(("studies", "experiment", "exercises", "lab"), 3),
-    **dict.fromkeys(("video_render", "lab_kappa"), 3),
-    **dict.fromkeys(("plots", "tables", "typeset", "lab_plots", "lab_report"), 4),
-    "interactive": 5,
-    **dict.fromkeys(("cli", "cli_analyse", "cli_track", "__main__"), 5),
+    **dict.fromkeys(("studies", "exercises"), 3),
+    **dict.fromkeys(("plots", "tables", "typeset"), 4),
+    "lab": 5,
+    "interactive": 6,
+    **dict.fromkeys(("cli", "__main__"), 7),
 }
 
 
