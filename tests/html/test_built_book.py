@@ -133,6 +133,8 @@ class PageReport:
     phone_overflow: list[str] = field(default_factory=list)
     #: At 390 px: tables, equations cut without a cue; shrunken figures without a link.
     phone_cuts: dict = field(default_factory=dict)
+    #: At 1280 px: tables wider than the text column, tables stacked into cards.
+    desktop_tables: dict = field(default_factory=dict)
 
 
 # Runs in the page once it has loaded: waits for MathJax and images, then reports.
@@ -230,6 +232,7 @@ def visit(browser, server):
                 found["links"],
             )
             page.wait_for_load_state("networkidle", timeout=30_000)
+            report.desktop_tables = page.evaluate(_DESKTOP_TABLES)
             _tiles(page, page_path, WIDTHS[0], report)
         finally:
             context.close()
@@ -369,6 +372,32 @@ _OVERFLOW = """
 """
 
 
+# At 1280 px: tables that do not fit the text column (cut, spilling or scrolling in their
+# box) and tables shown as stacked cards (phone.js stacks only on a narrow screen).
+_DESKTOP_TABLES = """
+async () => {
+  window.dispatchEvent(new Event("resize"));  // phone.js re-marks the boxes
+  await new Promise((done) => setTimeout(done, 250));
+  const art = document.querySelector("article.bd-article") || document.body;
+  const column = art.getBoundingClientRect();
+  const label = (t) => ((t.querySelector("caption, th, td") || t).textContent || "")
+    .replace(/\\s+/g, " ").trim().slice(0, 70);
+  const out = {tables: 0, wide: [], stacked: []};
+  for (const t of art.querySelectorAll("table")) {
+    if (!t.getClientRects().length) continue;
+    out.tables += 1;
+    const box = t.closest(
+      ".pendulum-table, .pst-scrollable-table-container, .frame-slider-readout");
+    const r = t.getBoundingClientRect();
+    const over = Math.max(r.right - column.right, box ? box.scrollWidth - box.clientWidth : 0);
+    if (over > 1) out.wide.push(`"${label(t)}": ${Math.round(over)} px wider than the column`);
+    if (box && box.classList.contains("is-stacked")) out.stacked.push(`"${label(t)}"`);
+  }
+  return out;
+}
+"""
+
+
 # At 390 px, once the page has settled: what is cut at the edge of its box without a cue.
 _PHONE_CUTS = """
 async () => {
@@ -391,7 +420,7 @@ async () => {
   };
   const right = (b) => b ? b.getBoundingClientRect().right
                          : document.documentElement.clientWidth;
-  const out = {tables: [], equations: [], figures: [], scrolling: 0};
+  const out = {tables: [], equations: [], figures: [], scrolling: 0, scrolling_equations: []};
   for (const t of art.querySelectorAll("table")) {
     if (!visible(t)) continue;
     const b = box(t);
@@ -413,6 +442,8 @@ async () => {
     const fits = m.getBoundingClientRect().right <= right(box(m)) + 1;
     if (m.scrollWidth <= m.clientWidth + 1 && fits) continue;
     out.scrolling += 1;
+    out.scrolling_equations.push(`"${label(m)}": ${Math.round(m.scrollWidth)} px in a ` +
+      `${Math.round(m.clientWidth)} px box`);
     if (!cue(m)) out.equations.push(`"${label(m)}": cut with no scroll cue`);
   }
   for (const img of art.querySelectorAll("img.pendulum-figure")) {
@@ -579,3 +610,37 @@ def test_no_equation_cut_without_a_cue_on_a_phone(visit, page_path):
 def test_shrunken_figures_open_full_size_on_a_phone(visit, page_path):
     cuts = visit(page_path).phone_cuts
     assert not cuts["figures"], f"at {WIDTHS[1]} px:\n  " + "\n  ".join(cuts["figures"])
+
+
+@pytest.mark.parametrize("page_path", PAGES)
+def test_no_equation_scrolls_on_a_phone(visit, page_path):
+    """Stricter than the cue: every display is written on lines that fit 390 px."""
+    scrolling = visit(page_path).phone_cuts["scrolling_equations"]
+    assert not scrolling, (
+        f"at {WIDTHS[1]} px these displays scroll sideways (break them into lines):\n  "
+        + "\n  ".join(scrolling)
+    )
+
+
+@pytest.mark.parametrize("page_path", PAGES)
+def test_no_table_wider_than_the_column_on_a_laptop(visit, page_path):
+    wide = visit(page_path).desktop_tables["wide"]
+    assert not wide, f"at {WIDTHS[0]} px:\n  " + "\n  ".join(wide)
+
+
+@pytest.mark.parametrize("page_path", PAGES)
+def test_tables_stack_into_cards_only_on_a_phone(visit, page_path):
+    stacked = visit(page_path).desktop_tables["stacked"]
+    assert not stacked, (
+        f"at {WIDTHS[0]} px these tables are stacked into cards (phone.js: only at 600 px "
+        "or less):\n  " + "\n  ".join(stacked)
+    )
+
+
+def test_the_laptop_table_check_sees_tables(visit):
+    """The two checks above count something: chapter 8 and the instructors' page have tables."""
+    counts = {
+        p: visit(p).desktop_tables["tables"]
+        for p in ("book/08_your_pendulum.html", "book/instructors.html")
+    }
+    assert all(n >= 3 for n in counts.values()), counts
