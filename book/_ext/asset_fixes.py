@@ -31,6 +31,8 @@ Two more keep pages light and figures the same size of type:
   to the full-size image (Sphinx's scaled-image link): tap it on a phone.
 - :func:`plain_marks` writes the execution table's ✅ as "✓ ran": without an emoji font
   (a plain Linux desktop) the emoji is an empty box.
+- :func:`true_minus` writes the sign of a glued number ("{glue:text}`x:+.1f`", which
+  Python formats with a hyphen-minus) as a true minus sign, like the tables' numbers.
 - :func:`compress_images` re-encodes the built PNGs as 8-bit palette PNGs when that
   saves more than a tenth of the file (line figures: a third of the size, same look).
 """
@@ -86,6 +88,16 @@ def plain_marks(app, pagename, templatename, context, doctree) -> None:
         for emoji, mark in EMOJI_MARKS.items():
             body = body.replace(emoji, mark)
         context["body"] = body
+
+
+#: A glued number (myst-nb's ``<span class="pasted-text">``) that starts with a hyphen-minus.
+GLUED_MINUS = re.compile(r'(<span class="pasted-text">)-(?=[0-9.])')
+
+
+def true_minus(app, pagename, templatename, context, doctree) -> None:
+    body = context.get("body")
+    if body and GLUED_MINUS.search(body):
+        context["body"] = GLUED_MINUS.sub("\\1\u2212", body)
 
 
 #: The frame image of ``Animation.to_jshtml`` (``<img id="_anim_img<uid>">``), without alt.
@@ -202,6 +214,7 @@ def setup(app):
     app.connect("html-page-context", drop_cdn_stylesheets, priority=900)
     app.connect("html-page-context", drop_idle_widget_manager, priority=900)
     app.connect("html-page-context", plain_marks, priority=900)
+    app.connect("html-page-context", true_minus, priority=900)
     app.connect("doctree-resolved", animation_alt_text)
     app.connect("doctree-resolved", figure_widths)
     app.connect("build-finished", compress_images)

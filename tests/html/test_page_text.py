@@ -17,7 +17,7 @@ from __future__ import annotations
 import re
 
 import pytest
-from bookpages import BUILD, article, toc_pages
+from bookpages import BUILD, article, text_nodes, toc_pages
 
 pytestmark = pytest.mark.html
 
@@ -138,3 +138,37 @@ def test_no_output_dumps_json(page):
         text = out.get_text()
         dumps += [m.group(0)[:80] for m in JSON_OBJECT.finditer(text)]
     assert not dumps, "raw JSON in a cell's output (show it as a table):\n  " + "\n  ".join(dumps)
+
+
+@pytest.mark.parametrize("page", PAGES, ids=str)
+def test_glued_numbers_carry_a_true_minus(page):
+    """ "−0.9 %" in the text as in the tables: a glued number's sign is U+2212, not "-"."""
+    glued = [_text(s) for s in article(page.html).select("span.pasted-text")]
+    hyphen = [g for g in glued if re.match(r"-[0-9.]", g)]
+    assert not hyphen, f"glued numbers with a hyphen-minus: {hyphen}"
+
+
+def test_the_minus_check_sees_negative_glued_numbers():
+    signed = [
+        _text(s)
+        for p in PAGES
+        for s in article(p.html).select("span.pasted-text")
+        if re.match(r"[-−][0-9.]", _text(s))
+    ]
+    assert len(signed) >= 10, signed
+
+
+SIGNED_ZERO = re.compile(r"[-−]0(?:\.0+)?\s?%")
+
+
+@pytest.mark.parametrize("page", PAGES, ids=str)
+def test_no_signed_zero_in_the_text(page):
+    """ "−0.00 %" reads as a result with a sign; a difference that rounds to zero is
+    "within 0.01 %"."""
+    found = []
+    for para in article(page.html).select("p, li"):
+        if para.find_parent(class_=["cell_output", "highlight"]):
+            continue
+        text = "".join(t for t, _ in text_nodes(para))  # a glued number is a node of its own
+        found += [m.group(0) for m in SIGNED_ZERO.finditer(" ".join(text.split()))]
+    assert not found, f"signed zeros in the running text: {found}"
