@@ -1,7 +1,8 @@
 """What a student must not meet on the built pages, counted in the HTML (no browser).
 
-- Every column of signed percentages (a relative difference: "+0.4 %", "−2.2 %") says in
-  its header which way the difference is taken, as a formula "(a − b)/b"; a table that
+- Every column of signed percentages (a relative difference: "+0.4 %", "−2.2 %"), and every
+  column headed "a vs b", says in its header which way the difference is taken, as a
+  formula "(a − b)/b"; a table that
   names its rows instead of its columns (``<th scope="row">``) says it in the row's name
   or in its caption. Chapter 6 stated the convention once, and a reader of chapter 7 took
   "−20.6 %" for an underestimate.
@@ -62,7 +63,8 @@ def difference_columns(page_html: str) -> tuple[int, list[str]]:
         caption = table.find("caption")
         caption = _text(caption) if caption else ""
         for j, head in enumerate(heads):
-            if j and _signed([r[j] for r in rows if j < len(r)]):
+            compared = re.search(r"\bvs\.?\s", head)  # "paper's formulas vs numerics"
+            if j and (compared or _signed([r[j] for r in rows if j < len(r)])):
                 found += 1
                 if not CONVENTION.search(head):
                     missing.append(f"column {head!r} of {caption[:60]!r}")
