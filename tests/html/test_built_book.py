@@ -643,4 +643,8 @@ def test_the_laptop_table_check_sees_tables(visit):
         p: visit(p).desktop_tables["tables"]
         for p in ("book/08_your_pendulum.html", "book/instructors.html")
     }
-    assert all(n >= 3 for n in counts.values()), counts
+    # Chapter 8: prerequisites, truth, report, comparison, kappa's budget, the error budget;
+    # the instructors' page: the learning paths and the catalogue.
+    assert counts["book/08_your_pendulum.html"] >= 5 and counts["book/instructors.html"] >= 2, (
+        counts
+    )
