@@ -123,6 +123,8 @@ SOURCE_LABELS = {
     "multiscale": "paper's formulas",
     "slowflow": "slow flow",
     "slowflow-sphere": "slow flow on the sphere",
+    "slowflow-order2": "slow flow, order 2",
+    "slowflow-order2-sphere": "slow flow on the sphere, order 2",
     "experiment": "experiment",
     "linear": "linear model",
     "reduced": "reduced model",

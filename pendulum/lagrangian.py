@@ -124,7 +124,7 @@ def _d(f, n=1):
     return sp.diff(f, t, n)
 
 
-def _cached(func):
+def cached(func):
     """Memoise a derivation; dict results are copied so callers may mutate them."""
     inner = lru_cache(maxsize=None)(func)
 
@@ -221,7 +221,7 @@ def _to_frequencies(expr: sp.Expr) -> sp.Expr:
     return sp.expand(expr.subs({g: omega_y**2 * l, k: omega_X**2 * m, M_star: gamma * m}))
 
 
-@_cached
+@cached
 def equations_of_motion(exact: bool = False) -> dict[str, sp.Expr]:
     """Euler-Lagrange equations of ``eq:Lxy`` (or the exact Lagrangian).
 
@@ -280,7 +280,7 @@ def _linear_part(expr: sp.Expr, coords: Sequence[sp.Expr]) -> sp.Expr:
     return sp.expand(scaled.coeff(delta, 1))
 
 
-@_cached
+@cached
 def generating_system() -> dict[str, sp.Expr]:
     """``eq:generating equations``: ``eq:3D equations`` with the nonlinear terms dropped."""
     return {n: _linear_part(e, (x, y, X)) for n, e in equations_of_motion().items()}
@@ -295,7 +295,7 @@ def paper_generating_system() -> dict[str, sp.Expr]:
     }
 
 
-@_cached
+@cached
 def trial_solution_matrix() -> sp.Matrix:
     """Coefficient matrix of ``(X_0, x_0)`` after the trial solution ``eq:trial``.
 
@@ -326,7 +326,7 @@ def paper_characteristic_equation() -> sp.Expr:
     )
 
 
-@_cached
+@cached
 def characteristic_roots(order: int = 1) -> dict[str, sp.Expr]:
     """The roots ``lambda**2`` of the characteristic equation, expanded in ``kappa``.
 
@@ -377,7 +377,7 @@ def amplitude_ratio(lambda_squared: sp.Expr) -> sp.Expr:
     return ratio.subs(lam**2, lambda_squared)
 
 
-@_cached
+@cached
 def amplitude_ratios() -> dict[str, sp.Expr]:
     """``eq:lambda+- cases``: ``X_0/x_0`` at the first-order roots.
 
@@ -397,7 +397,7 @@ def paper_amplitude_ratios() -> dict[str, sp.Expr]:
 
 
 # --------------------------------------------------------------- reduction
-@_cached
+@cached
 def reduced_equations() -> dict[str, sp.Expr]:
     """The two-dimensional model ``eq:simplified equations``, derived.
 
@@ -524,7 +524,7 @@ def _symbolise(exprs, coords):
     return [sp.expand(e.xreplace(rule)) for e in exprs], [acc[q] for q in coords]
 
 
-@_cached
+@cached
 def model_equations(name: str, rigid: bool = False):
     """Euler-Lagrange equations of a model in mass-matrix form ``M a = f``.
 
@@ -548,7 +548,7 @@ def model_equations(name: str, rigid: bool = False):
     return coords, M, f, acc
 
 
-@_cached
+@cached
 def model_accelerations(name: str, rigid: bool = False) -> list[sp.Expr]:
     """The accelerations solved from :func:`model_equations` (``M.LUsolve(f)``)."""
     _, M, f, _ = model_equations(name, rigid)

@@ -10,91 +10,18 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
+# The checks live in pendulum._checks; imported here for the modules that still
+# reach them as ``pendulum.params.check_*``.
+from ._checks import (  # noqa: F401
+    check_finite,
+    check_gamma,
+    check_int,
+    check_kappa,
+    check_positive,
+    plain,
+)
 
-__all__ = [
-    "Params",
-    "plain",
-    "check_finite",
-    "check_int",
-    "check_positive",
-    "check_kappa",
-    "check_gamma",
-]
-
-
-def plain(value) -> str:
-    """``value`` as it should read in a message: ``3.3``, not ``np.float64(3.3)``."""
-    if isinstance(value, np.generic) or (isinstance(value, np.ndarray) and value.ndim == 0):
-        value = value.item()
-    if isinstance(value, float):
-        return f"{value:.10g}" if math.isfinite(value) else repr(value)
-    if isinstance(value, np.ndarray):
-        return f"an array of shape {value.shape}"
-    return repr(value)
-
-
-def check_finite(name: str, value) -> float:
-    """Return ``value`` as a float, or raise ``ValueError`` if not a finite real number.
-
-    Python and NumPy scalars (and 0-d arrays) are accepted; booleans, strings,
-    complex numbers and arrays of more than one element are refused.
-    """
-    bad = isinstance(value, (bool, np.bool_, str, bytes, complex, np.complexfloating))
-    if not bad and np.ndim(value) != 0:
-        bad = True
-    if not bad:
-        try:
-            v = float(value)
-        except (TypeError, ValueError):
-            bad = True
-    if bad or not math.isfinite(v):
-        raise ValueError(
-            f"{name} must be a finite real number (-inf < {name} < inf); got {plain(value)}"
-        )
-    return v
-
-
-def check_positive(name: str, value) -> float:
-    """Return ``value`` as a float, or raise unless it is finite and > 0."""
-    v = check_finite(name, value)
-    if v <= 0:
-        raise ValueError(
-            f"{name} must be positive and finite (0 < {name} < inf); got {plain(value)}"
-        )
-    return v
-
-
-def check_int(name: str, value, *, minimum: int, meaning: str = "") -> int:
-    """Return ``value`` as an int ``>= minimum`` (Python or NumPy integer)."""
-    what = f" ({meaning})" if meaning else ""
-    ok = isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_))
-    if not ok or value < minimum:
-        raise ValueError(f"{name}{what} must be an integer {name} >= {minimum}; got {plain(value)}")
-    return int(value)
-
-
-def check_kappa(kappa, *, allow_zero: bool = True) -> float:
-    """Validate the coupling coefficient ``kappa = m g / (k l)``.
-
-    Valid range ``[0, 1)``, or ``(0, 1)`` when ``allow_zero`` is false.
-    """
-    v = check_finite("kappa", kappa)
-    lo_ok = v >= 0 if allow_zero else v > 0
-    if not (lo_ok and v < 1):
-        rng = "0 <= kappa < 1" if allow_zero else "0 < kappa < 1"
-        raise ValueError(f"kappa must satisfy {rng}; got {plain(kappa)}")
-    return v
-
-
-def check_gamma(gamma) -> float:
-    """Validate the mass ratio ``gamma = M* / m`` (``gamma > 0``)."""
-    v = check_finite("gamma", gamma)
-    if v <= 0:
-        raise ValueError(
-            f"gamma must satisfy gamma > 0 (rod-to-bob mass ratio); got {plain(gamma)}"
-        )
-    return v
+__all__ = ["Params"]
 
 
 @dataclass(frozen=True)

@@ -1,11 +1,10 @@
 """The resonant slow flow: the name the book uses for :mod:`pendulum.theory.slowflow`.
 
-``pendulum.slowflow`` *is* that module (the same object), so every name,
-private ones included, is reachable here.
+A thin face: every name of that package's ``__all__`` (the first order, and
+:func:`predict`, which takes the ``order``), the same objects.
 """
 
-import sys
-
 from .theory import slowflow as _impl
+from .theory.slowflow import *  # noqa: F403
 
-sys.modules[__name__] = _impl
+__all__ = list(_impl.__all__)

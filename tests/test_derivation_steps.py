@@ -11,9 +11,9 @@ from __future__ import annotations
 import sympy as sp
 
 from pendulum import lagrangian as L
-from pendulum.theory import multiscale_derivation as M
-from pendulum.theory import slowflow_derivation as D
-from pendulum.theory import slowflow_portrait as P
+from pendulum.theory.multiscale import steps as M
+from pendulum.theory.slowflow import derivation as D
+from pendulum.theory.slowflow import portrait as P
 
 
 def zero(expr) -> bool:

@@ -23,7 +23,8 @@ from pendulum import simulation, studies, theory
 from pendulum.records import Trajectory
 from pendulum.simulation import FailedRun, IntegrationError
 from pendulum.spectral import ModulationWarning
-from pendulum.theory import slowflow, slowflow_order2
+from pendulum.theory import slowflow
+from pendulum.theory.slowflow import order2 as slowflow_order2
 
 pytestmark = pytest.mark.simulates
 

@@ -368,9 +368,9 @@ def test_derivation_exercise_references_match_the_package_steps():
     import sympy as sp
     from scipy.optimize import brentq
 
-    from pendulum.theory import multiscale_derivation as msd
     from pendulum.theory import normal_modes as nm
-    from pendulum.theory import slowflow_derivation as sfd
+    from pendulum.theory.multiscale import steps as msd
+    from pendulum.theory.slowflow import derivation as sfd
 
     def ref(eid):
         chk = exercises.get(eid)._checker

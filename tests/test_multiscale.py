@@ -77,7 +77,7 @@ def test_order_equations(order, var):
 
 
 def _x1_y1():
-    return M._xn[0](*M._SLOW), M._yn[0](*M._SLOW)
+    return M.x_n[0](*M.SLOW_TIMES), M.y_n[0](*M.SLOW_TIMES)
 
 
 def test_first_order_solution():

@@ -1,6 +1,6 @@
 """The slow flow's phase portrait against the slow flow integrated in time.
 
-The portrait (:mod:`pendulum.theory.slowflow_portrait`) draws the release
+The portrait (:mod:`pendulum.theory.slowflow.portrait`) draws the release
 orbit as a level curve of the reduced Hamiltonian ``H(p, psi)``. Here the
 averaged equations (:func:`pendulum.theory.slowflow.rhs`, in ``A, B``) are
 integrated with SciPy, independently of the portrait's formulas, and mapped to
@@ -17,7 +17,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from pendulum.theory import slowflow as sf
-from pendulum.theory import slowflow_portrait as sp_
+from pendulum.theory.slowflow import portrait as sp_
 
 
 def integrate(kappa, x0, y0, t_end, model="reduced", n=4000):

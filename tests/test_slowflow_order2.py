@@ -17,8 +17,8 @@ from hypothesis import strategies as st
 
 import pendulum
 from pendulum import slowflow
-from pendulum.theory import slowflow_order2 as s2
-from pendulum.theory import slowflow_order2_derivation as d
+from pendulum.theory.slowflow import order2 as s2
+from pendulum.theory.slowflow import order2_derivation as d
 
 
 def _tol():

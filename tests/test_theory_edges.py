@@ -3,7 +3,7 @@
 Wherever ``theory.get(name).validity(kappa, x0, y0, strict=True)`` says
 nothing, the theory's modulation period is within its stated tolerance of a
 fresh simulation of its model: ``PERIOD_RTOL`` for the paper's formulas
-(:data:`pendulum.theory.multiscale_formulas.PERIOD_RTOL`),
+(:data:`pendulum.theory.multiscale.formulas.PERIOD_RTOL`),
 :func:`pendulum.theory.slowflow.period_tolerance` for the slow flows. The
 releases are random (a fixed seed) over the theories' declared domain,
 ``0 <= kappa < 1`` and ``x0**2 + y0**2 < 0.25``, here ``0.005 <= kappa <=
@@ -25,7 +25,8 @@ from conftest import requires_heyoka
 import pendulum
 from pendulum import theory
 from pendulum.spectral import ModulationWarning
-from pendulum.theory import multiscale_formulas, slowflow
+from pendulum.theory import slowflow
+from pendulum.theory.multiscale import formulas as multiscale_formulas
 
 pytestmark = [pytest.mark.simulates, pytest.mark.scipy_slow, requires_heyoka]
 

@@ -152,15 +152,13 @@ def test_the_symbolic_side_is_reachable_under_the_old_names():
 
 
 def test_the_facade_lists_every_public_name_of_the_theory_modules():
-    """pendulum.multiscale's name lists (kept so the SymPy side loads lazily) cannot drift."""
-    import importlib
-
+    """pendulum.multiscale's names are its modules' ``__all__``: none is missing."""
     from pendulum import multiscale
+    from pendulum.theory.multiscale import formulas, printed, steps, symbols
 
-    modules = (*multiscale._SYMBOLIC_MODULES, "pendulum.theory.multiscale_formulas")
     public = set()
-    for name in modules:
-        public |= set(importlib.import_module(name).__all__)
+    for module in (symbols, steps, printed, formulas):
+        public |= set(module.__all__)
     assert public <= set(multiscale.__all__), sorted(public - set(multiscale.__all__))
     for name in multiscale.__all__:
         assert getattr(multiscale, name) is not None, name

@@ -19,7 +19,7 @@ from conftest import requires_heyoka
 
 import pendulum
 from pendulum import slowflow, theory
-from pendulum.theory import slowflow_derivation as D
+from pendulum.theory.slowflow import derivation as D
 
 
 # ------------------------------------------------------------------ derivation

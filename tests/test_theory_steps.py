@@ -15,9 +15,9 @@ import sympy as sp
 
 from pendulum import lagrangian as L
 from pendulum import slowflow
-from pendulum.theory import multiscale_derivation as M
 from pendulum.theory import normal_modes as NM
-from pendulum.theory import slowflow_derivation as D
+from pendulum.theory.multiscale import steps as M
+from pendulum.theory.slowflow import derivation as D
 
 
 def zero(expr) -> bool:

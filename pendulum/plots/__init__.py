@@ -1226,7 +1226,7 @@ def phase_portrait(
     """The slow flow's phase portrait, one panel per ``κ``, at the release ``(x0, y0)``.
 
     Each panel shows, in ``ψ = 2 (arg B − arg A)`` and ``P = |A|²/N``
-    (:mod:`pendulum.theory.slowflow_portrait`): level curves of the reduced
+    (:mod:`pendulum.theory.slowflow.portrait`): level curves of the reduced
     Hamiltonian (grey), the separatrix (black, dashed), the release orbit (the
     slow flow's colour) and the release point. At ``κ = 0`` the release is a
     fixed point and the line ``ψ = 0`` is drawn as the line of fixed points.
@@ -1246,7 +1246,7 @@ def phase_portrait(
     -------
     fig, axes
     """
-    from ..theory import slowflow_portrait as sp_
+    from ..theory.slowflow import portrait as sp_
 
     kappas = list(kappas)
     if not 1 <= len(kappas) <= 4:

@@ -81,7 +81,7 @@ def _registry_name(fn) -> str | None:
     where = (getattr(fn, "__module__", None), getattr(fn, "__name__", None))
     for name in theory_names():
         th = get_theory(name)
-        if not th.options and where == (f"pendulum.{th.module}", "predict"):
+        if not th.options and where == (th.module.__name__, "predict"):
             return name
     return None
 

@@ -22,34 +22,40 @@ Every theory is looked up here, by name, and offers the same four things::
 ``"slowflow-sphere"``
     The same averaging for the bob on a sphere (the ``sphere`` model):
     ``pendulum.slowflow.predict(..., model="sphere")``.
+``"slowflow-order2"``, ``"slowflow-order2-sphere"``
+    The second-order slow flow of either model,
+    ``pendulum.slowflow.predict(..., order=2)``, under its own name. It
+    corrects the period and Δσ only (its σ and ζ are the first order's) and
+    has no motion of its own, so :meth:`Theory.trajectory` refuses it and
+    :func:`names`, the theories with the whole interface, does not list it.
 
-Importing this package is cheap: the theories' modules load on first use,
-and none of the numeric paths imports SymPy.
+Importing this package is cheap: the theories' modules load on first use
+(real ``import`` statements inside the loaders below, so the import graph
+shows them), and none of the numeric paths imports SymPy.
 
-Modules of the package
-----------------------
-:mod:`pendulum.theory.multiscale_derivation`
-    The SymPy derivation of the paper's section III B, step by step.
-:mod:`pendulum.theory.multiscale_printed`
-    The paper's printed equations, transcribed, to compare with the derivation.
-:mod:`pendulum.theory.multiscale_formulas`
-    The paper's formulas as numbers; :func:`predict`, :func:`trajectory`.
-:mod:`pendulum.theory.multiscale_roots`
-    The release equations' roots (continuation, all roots), :class:`NoPhysicalRoot`.
+Packages
+--------
+:mod:`pendulum.theory.multiscale`
+    The paper's method of multiple scales: the SymPy derivation (``steps``),
+    the printed equations (``printed``), the formulas as numbers
+    (``formulas``), the release equations' roots (``roots``).
 :mod:`pendulum.theory.slowflow`
-    The resonant slow flow, numbers only: closed-form period and lines.
-:mod:`pendulum.theory.slowflow_derivation`
-    The slow flow's averaging in SymPy, for the paraboloid and the sphere.
+    The resonant slow flow: first order in closed form (``first_order``),
+    second order (``order2``), their SymPy derivations, the phase portrait.
+:mod:`pendulum.theory.normal_modes`
+    The linear normal modes of the rod model (SymPy).
 """
 
 from __future__ import annotations
 
-import importlib
+import dataclasses
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from types import ModuleType
 from typing import Any
 
 from ..labels import SOURCE_LABELS
-from .multiscale_roots import NoPhysicalRoot
+from .multiscale.roots import NoPhysicalRoot
 
 __all__ = ["Theory", "names", "get", "NoPhysicalRoot"]
 
@@ -65,19 +71,21 @@ class Theory:
         and the ``model`` of its :class:`~pendulum.records.Trajectory`.
     label : str
         The display label, from :data:`pendulum.labels.SOURCE_LABELS`.
-    module : str
-        The module (under ``pendulum``) that implements it.
+    load : callable
+        Returns the module that implements it (importing it on first use).
     options : dict
         Keyword options passed to that module's ``predict`` and ``trajectory``.
     """
 
     name: str
     label: str
-    module: str
+    load: Callable[[], ModuleType]
     options: dict[str, Any] = field(default_factory=dict)
 
-    def _impl(self):
-        return importlib.import_module(f"pendulum.{self.module}")
+    @property
+    def module(self) -> ModuleType:
+        """The module that implements the theory (its ``predict``, ``validity``, ...)."""
+        return self.load()
 
     def predict(self, kappa, x0, y0):
         """The theory's :class:`~pendulum.records.Modulation` for a release from rest.
@@ -100,7 +108,8 @@ class Theory:
             Bad input, or a point outside the theory's domain
             (:class:`NoPhysicalRoot` for the paper's formulas).
         """
-        return self._impl().predict(kappa, x0, y0, **self.options)
+        m = self.module.predict(kappa, x0, y0, **self.options)
+        return m if m.source == self.name else dataclasses.replace(m, source=self.name)
 
     def trajectory(self, kappa, x0, y0, t):
         """The theory's motion ``x(t), y(t)`` as a :class:`~pendulum.records.Trajectory`.
@@ -109,7 +118,13 @@ class Theory:
         ``tol`` is 0 (a formula, not an integration). The velocities are the
         theory's own (the time derivative of its ``x(t), y(t)`` at its order).
         """
-        return self._impl().theory_trajectory(kappa, x0, y0, t, **self.options)
+        impl = getattr(self.module, "theory_trajectory", None)
+        if impl is None:
+            raise ValueError(
+                f"the theory {self.name!r} has no motion of its own (it corrects the "
+                "modulation period only); use the first order's trajectory"
+            )
+        return impl(kappa, x0, y0, t, **self.options)
 
     def validity(self, kappa, x0, y0, *, strict: bool = True) -> str | None:
         """``None`` where the theory applies at this point, else why not (short).
@@ -121,27 +136,54 @@ class Theory:
         of a simulation (``tests/test_theory_edges.py`` checks it on random releases).
         ``strict=False`` answers only "does :meth:`predict` give an answer here?".
         """
-        return self._impl().validity(kappa, x0, y0, strict=strict, **self.options)
+        return self.module.validity(kappa, x0, y0, strict=strict, **self.options)
 
     def __repr__(self) -> str:
         return f"Theory({self.name!r}, label={self.label!r})"
 
 
+def _multiscale() -> ModuleType:
+    from .multiscale import formulas
+
+    return formulas
+
+
+def _slowflow() -> ModuleType:
+    from . import slowflow
+
+    return slowflow
+
+
+def _order2() -> ModuleType:
+    from .slowflow import order2
+
+    return order2
+
+
+def _entry(name: str, load: Callable[[], ModuleType], **options) -> Theory:
+    return Theory(name, SOURCE_LABELS[name], load, options)
+
+
 _REGISTRY: dict[str, Theory] = {
-    "multiscale": Theory("multiscale", SOURCE_LABELS["multiscale"], "theory.multiscale_formulas"),
-    "slowflow": Theory("slowflow", SOURCE_LABELS["slowflow"], "theory.slowflow"),
-    "slowflow-sphere": Theory(
-        "slowflow-sphere",
-        SOURCE_LABELS["slowflow-sphere"],
-        "theory.slowflow",
-        {"model": "sphere"},
-    ),
+    "multiscale": _entry("multiscale", _multiscale),
+    "slowflow": _entry("slowflow", _slowflow),
+    "slowflow-sphere": _entry("slowflow-sphere", _slowflow, model="sphere"),
+    "slowflow-order2": _entry("slowflow-order2", _order2),
+    "slowflow-order2-sphere": _entry("slowflow-order2-sphere", _order2, model="sphere"),
 }
+
+#: The theories with the whole interface (a motion of their own), in display order.
+_LISTED = ("multiscale", "slowflow", "slowflow-sphere")
 
 
 def names() -> tuple[str, ...]:
-    """The registered theories' names, in display order."""
-    return tuple(_REGISTRY)
+    """The names of the theories with the whole interface, in display order.
+
+    The second-order entries (``"slowflow-order2"``, ``"slowflow-order2-sphere"``)
+    are registered too (:func:`get` knows them) but not listed: they have no
+    :meth:`Theory.trajectory`.
+    """
+    return _LISTED
 
 
 def get(name: str) -> Theory:

@@ -14,9 +14,9 @@ import math
 
 import numpy as np
 
-from .inputs import kappa_value, plain, real
+from ..._checks import check_release, plain
 
-__all__ = ["NoPhysicalRoot", "amplitudes", "amplitude_roots", "check_release"]
+__all__ = ["NoPhysicalRoot", "amplitudes", "amplitude_roots"]
 
 
 class NoPhysicalRoot(ValueError):
@@ -25,19 +25,6 @@ class NoPhysicalRoot(ValueError):
     The release amplitudes are outside the validity of the non-resonant
     expansion. See :func:`amplitudes`.
     """
-
-
-def check_release(kappa, x0, y0):
-    """``(kappa, x0, y0)`` as floats, or ``ValueError`` naming the parameter, value and range."""
-    kappa = kappa_value(kappa)
-    valid = "a finite real number with x0**2 + y0**2 < 1 (units of the string length l)"
-    x0, y0 = real("x0", x0, valid), real("y0", y0, valid)
-    if x0 * x0 + y0 * y0 >= 1:
-        raise ValueError(
-            "the release point must lie within one string length of the axis: "
-            f"x0**2 + y0**2 < 1 (units of l); got x0={plain(x0)}, y0={plain(y0)}"
-        )
-    return kappa, x0, y0
 
 
 def _release_map(kappa, a_, b_):
@@ -68,8 +55,8 @@ def _jacobian(kappa, a_, b_, dx, dy):
 
 def _no_root(kappa, x0, y0, why, advice="use a smaller release or a larger kappa"):
     return NoPhysicalRoot(
-        f"no physical root of eq:x0 & y0 for kappa={plain(kappa)}, x0={plain(x0)}, "
-        f"y0={plain(y0)}: {why}. "
+        f"no physical root of eq:x0 & y0 for kappa={plain(kappa, exact=True)}, "
+        f"x0={plain(x0, exact=True)}, y0={plain(y0, exact=True)}: {why}. "
         "The release amplitudes are outside the validity of the non-resonant expansion "
         f"(the paper's multiple-scales solution); {advice}."
     )

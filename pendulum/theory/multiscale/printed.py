@@ -1,8 +1,8 @@
 """The paper's printed equations of the multiple-scales solution, transcribed.
 
 Each ``paper_*`` function returns, in the symbols of
-:mod:`pendulum.theory.multiscale_symbols`, an equation as the paper prints
-it, to set beside the step of :mod:`pendulum.theory.multiscale_derivation`
+:mod:`pendulum.theory.multiscale.symbols`, an equation as the paper prints
+it, to set beside the step of :mod:`pendulum.theory.multiscale.steps`
 that derives it. Where the two differ, :mod:`pendulum.errata` records why.
 Importing this module imports SymPy.
 """
@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .multiscale_symbols import (
-    _SLOW,
+from .symbols import (
+    SLOW_TIMES,
     T0,
     T1,
     T2,
@@ -20,8 +20,6 @@ from .multiscale_symbols import (
     Abar,
     B,
     Bbar,
-    _xn,
-    _yn,
     a,
     a0,
     b,
@@ -33,6 +31,8 @@ from .multiscale_symbols import (
     sigma_y_sym,
     t,
     theta0,
+    x_n,
+    y_n,
 )
 
 __all__ = [
@@ -54,8 +54,8 @@ __all__ = [
 
 def paper_order_equations() -> dict[int, dict[str, sp.Eq]]:
     """``eq:1 order equation``, ``eq:2 order equation``, ``eq:3 order equation`` as printed."""
-    x1, x2, x3 = (f(*_SLOW) for f in _xn)
-    y1, y2, y3 = (f(*_SLOW) for f in _yn)
+    x1, x2, x3 = (f(*SLOW_TIMES) for f in x_n)
+    y1, y2, y3 = (f(*SLOW_TIMES) for f in y_n)
 
     def D(f, *ts):
         return sp.diff(f, *ts)

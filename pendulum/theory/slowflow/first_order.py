@@ -8,7 +8,7 @@ fast phase with both oscillators at the same carrier frequency.
 
 Write ``x = Re(A e^{it})``, ``y = Re(B e^{it})`` with slowly varying complex
 amplitudes. Averaging a model's equations at cubic order
-(:mod:`pendulum.theory.slowflow_derivation`) gives
+(:mod:`pendulum.theory.slowflow.derivation`) gives
 
     dA/dt = −i [δ A + s |A|² A + c |B|² A + g Ā B²]
     dB/dt = −i [s |B|² B + c |A|² B + g B̄ A²]
@@ -51,7 +51,7 @@ scaled by ``4/3``, so its period is ``(4/3)`` times the paraboloid's at
 detuning ``4δ/3``.
 
 This module holds numbers only (no SymPy). :data:`COEFFICIENTS` is the
-result of :func:`pendulum.theory.slowflow_derivation.coefficients`; the tests
+result of :func:`pendulum.theory.slowflow.derivation.coefficients`; the tests
 re-derive it from the models' Lagrangians.
 """
 
@@ -62,8 +62,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..records import Modulation, Trajectory
-from .inputs import kappa_value, plain, real
+from ..._checks import plain
+from ...records import Modulation, Trajectory
+from .common import COEFFICIENTS, MODELS, SOURCE, Coefficients, check_release, detuning
+from .common import coefficients as _coefficients
 
 __all__ = [
     "MODELS",
@@ -87,81 +89,10 @@ __all__ = [
 #: Samples per modulation period for the Fourier coefficients of A(t), B(t).
 N_SAMPLES = 2048
 
-#: Models the slow flow is derived for.
-MODELS = ("reduced", "sphere")
-
 #: Smallest ``1 − m`` (elliptic parameter) evaluated: closer to the separatrix
 #: (a release within about 1e-7 of the y axis, relative) double precision
 #: cannot resolve the orbit.
 _M1_MIN = 1e-14
-
-
-@dataclass(frozen=True)
-class Coefficients:
-    """Cubic coefficients of the averaged equations (see the module docstring).
-
-    ``dA/dt = −i [δ A + self |A|² A + cross |B|² A + coupling Ā B²]``.
-    """
-
-    model: str
-    self_phase: float
-    cross_phase: float
-    coupling: float
-
-    def __post_init__(self):
-        if not math.isclose(self.self_phase - self.cross_phase, self.coupling, rel_tol=1e-15):
-            raise ValueError("the closed form needs self_phase - cross_phase == coupling")
-
-
-#: The averaged equations' coefficients of each model, as derived by
-#: :func:`pendulum.theory.slowflow_derivation.coefficients` (exact rationals).
-COEFFICIENTS = {
-    "reduced": Coefficients("reduced", 1 / 4, 0.0, 1 / 4),
-    "sphere": Coefficients("sphere", 1 / 16, -1 / 8, 3 / 16),
-}
-
-_SOURCE = {"reduced": "slowflow", "sphere": "slowflow-sphere"}
-
-
-def _coefficients(model) -> Coefficients:
-    try:
-        return COEFFICIENTS[model]
-    except (KeyError, TypeError):
-        valid = ", ".join(map(repr, MODELS))
-        raise ValueError(f"model must be one of {valid}; got {plain(model)}") from None
-
-
-def _check(kappa, x0, y0):
-    kappa = kappa_value(kappa)
-    valid = "a finite real number with x0**2 + y0**2 < 0.25 (units of the string length)"
-    x0, y0 = real("x0", x0, valid), real("y0", y0, valid)
-    if x0 * x0 + y0 * y0 >= 0.25:
-        raise ValueError(
-            "the slow flow is a weakly nonlinear (small-amplitude) theory: it needs "
-            f"x0**2 + y0**2 < 0.25; got x0={plain(x0)}, y0={plain(y0)}"
-        )
-    if 0 < kappa < 2.3e-308:
-        raise ValueError(
-            f"kappa = {plain(kappa)} is below the smallest normal double (2.2e-308): its "
-            "modulation period (about 1e154 or more) is not computable; use kappa = 0 "
-            "(no modulation) or kappa >= 2.3e-308"
-        )
-    for name, v in (("x0", x0), ("y0", y0)):
-        if v != 0 and v * v < 2.3e-308:  # the square underflows (subnormal or zero)
-            raise ValueError(
-                f"{name} = {plain(v)} is too small for double precision: {name}**2 underflows. "
-                f"Use {name} = 0 for a release on an axis, or |{name}| >= 1.5e-154"
-            )
-    return kappa, x0, y0
-
-
-def detuning(kappa: float) -> float:
-    """Linear detuning ``δ = 1 − sqrt(1 − κ) = κ/2 + κ²/8 + …``.
-
-    Evaluated as ``κ / (1 + sqrt(1 − κ))``, accurate for tiny κ.
-    """
-    kappa = kappa_value(kappa)
-    return kappa / (1 + math.sqrt(1 - kappa))
 
 
 def rhs(A: complex, B: complex, delta: float, *, model: str = "reduced"):
@@ -316,11 +247,12 @@ def orbit(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Orbi
     from scipy.special import ellipkm1, elliprf, elliprj
 
     coef = _coefficients(model)
-    kappa, x0, y0 = _check(kappa, x0, y0)
+    kappa, x0, y0 = check_release(kappa, x0, y0)
     if kappa == 0 or x0 == 0 or y0 == 0:
         raise ValueError(
             "the slow flow has no modulation orbit at kappa = 0 or for a release on an axis; "
-            f"got kappa={plain(kappa)}, x0={plain(x0)}, y0={plain(y0)}"
+            f"got kappa={plain(kappa, exact=True)}, x0={plain(x0, exact=True)}, "
+            f"y0={plain(y0, exact=True)}"
         )
     delta = detuning(kappa)
     g = coef.coupling
@@ -331,7 +263,8 @@ def orbit(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Orbi
     for name, v, w in (("x0", x0, p0), ("y0", y0, q0)):
         if w < 2.3e-308:
             raise ValueError(
-                f"{name} = {plain(v)} is too small against the other amplitude for double "
+                f"{name} = {plain(v, exact=True)} is too small against the other amplitude "
+                "for double "
                 f"precision: ({name}/sqrt(x0**2 + y0**2))**2 underflows. Use {name} = 0 for a "
                 "release on an axis"
             )
@@ -353,7 +286,8 @@ def orbit(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Orbi
     if m1 < _M1_MIN:
         x0_min = r * math.sqrt(_M1_MIN * q0 * q0 / (q0 + k))
         raise ValueError(
-            f"the release x0={plain(x0)}, y0={plain(y0)} is too close to the y axis for the "
+            f"the release x0={plain(x0, exact=True)}, y0={plain(y0, exact=True)} is too close "
+            "to the y axis for the "
             "slow flow in double precision (its period grows like log(1/|x0|) and the "
             f"elliptic parameter 1 - m = {m1:.3g} is below {_M1_MIN:g}); use "
             f"|x0| >= {x0_min:.2g}, or x0 = 0 for a release on the axis (no modulation)"
@@ -398,7 +332,7 @@ def period(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> flo
     Fixed cost for every κ.
     """
     _coefficients(model)
-    kappa, x0, y0 = _check(kappa, x0, y0)
+    kappa, x0, y0 = check_release(kappa, x0, y0)
     if kappa == 0 or x0 == 0 or y0 == 0:
         return None
     return orbit(kappa, x0, y0, model=model).period
@@ -412,7 +346,7 @@ def solve(kappa: float, x0: float, y0: float, t, *, model: str = "reduced"):
     times ``>= 0``.
     """
     coef = _coefficients(model)
-    kappa, x0, y0 = _check(kappa, x0, y0)
+    kappa, x0, y0 = check_release(kappa, x0, y0)
     t = np.asarray(t, dtype=float)
     if t.ndim != 1 or len(t) < 1 or not np.all(np.isfinite(t)) or t[0] < 0:
         raise ValueError("t must be a non-empty increasing 1-D array of finite times >= 0")
@@ -439,10 +373,8 @@ def trajectory(kappa: float, x0: float, y0: float, t, *, model: str = "reduced")
     return np.real(A * phase), np.real(B * phase)
 
 
-def predict(
-    kappa: float, x0: float, y0: float, *, model: str = "reduced", order: int = 1
-) -> Modulation:
-    """The slow flow's prediction of every :class:`Modulation` field.
+def predict(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Modulation:
+    """The first-order slow flow's prediction of every :class:`Modulation` field.
 
     ``T`` is the elliptic-integral period. Over one period the amplitudes are
     ``A(t) = e^{iω_a t} Σ_k c_k e^{2πikt/T}`` (likewise ``B``), so the x
@@ -461,10 +393,6 @@ def predict(
     model : {"reduced", "sphere"}
         The model averaged: the paraboloid of the paper's Eq. (18) or the bob
         on a sphere (the ``sphere`` model of :func:`pendulum.simulate`).
-    order : {1, 2}
-        Order of the averaging. ``1`` (default) is this module; ``2`` is the
-        second-order slow flow of :mod:`pendulum.theory.slowflow_order2`,
-        where that module exists.
 
     Returns
     -------
@@ -473,21 +401,9 @@ def predict(
         ``kappa = 0`` there is no modulation: ``period`` is ``None``,
         ``delta_sigma`` 0 and ζ 0, as in the numerics.
     """
-    if isinstance(order, bool) or order not in (1, 2):
-        raise ValueError(f"order must be 1 or 2; got {plain(order)}")
-    if order == 2:
-        try:
-            from . import slowflow_order2
-        except ModuleNotFoundError as exc:
-            if exc.name != f"{__package__}.slowflow_order2":
-                raise
-            raise ValueError(
-                "order=2 needs pendulum.theory.slowflow_order2, which is not installed here"
-            ) from None
-        return slowflow_order2.predict(kappa, x0, y0, model=model)
     coef = _coefficients(model)
-    kappa, x0, y0 = _check(kappa, x0, y0)
-    source = _SOURCE[model]
+    kappa, x0, y0 = check_release(kappa, x0, y0)
+    source = SOURCE[model]
     meta = {"kappa": kappa, "x0": x0, "y0": y0, "model": model}
     if x0 == 0 and y0 == 0:
         raise ValueError("x0 and y0 are both zero: the bob never moves")
@@ -549,7 +465,7 @@ def period_tolerance(kappa, x0, y0) -> float:
     """Relative tolerance of the slow flow's ``T`` against a simulation: ``1e-3 + x0**2 + y0**2``.
 
     The cubic averaging drops terms of relative order ``N = x0**2 + y0**2``
-    (the second order, :mod:`pendulum.theory.slowflow_order2`, changes T by
+    (the second order, :mod:`pendulum.theory.slowflow.order2`, changes T by
     about ``0.38 N`` on the paraboloid); ``1e-3`` covers a measured period.
     Where :func:`validity` says nothing, ``T`` is within this of the numerics
     of the model (``tests/test_theory_edges.py`` checks it on random releases).
@@ -568,7 +484,7 @@ def validity(kappa, x0, y0, *, model: str = "reduced", strict: bool = False) -> 
     """
     try:
         _coefficients(model)
-        kappa, x0, y0 = _check(kappa, x0, y0)
+        kappa, x0, y0 = check_release(kappa, x0, y0)
         if kappa > 0 and x0 != 0 and y0 != 0:
             orbit(kappa, x0, y0, model=model)
     except ValueError as exc:
@@ -587,7 +503,7 @@ def theory_trajectory(kappa, x0, y0, t, *, model: str = "reduced") -> Trajectory
     likewise ``vy``. This is what ``pendulum.theory.get("slowflow").trajectory``
     returns.
     """
-    kappa, x0, y0 = _check(kappa, x0, y0)
+    kappa, x0, y0 = check_release(kappa, x0, y0)
     t = np.asarray(t, dtype=float)
     A, B = solve(kappa, x0, y0, t, model=model)
     dA, dB = rhs(A, B, detuning(kappa), model=model)
@@ -600,7 +516,7 @@ def theory_trajectory(kappa, x0, y0, t, *, model: str = "reduced") -> Trajectory
         vy=np.real((1j * B + dB) * phase),
         X=None,
         vX=None,
-        model=_SOURCE[model],
+        model=SOURCE[model],
         kappa=kappa,
         gamma=math.nan,
         x0=x0,

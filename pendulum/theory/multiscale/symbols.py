@@ -1,7 +1,7 @@
 """The SymPy symbols of the paper's multiple-scales derivation (section III B).
 
-Shared by :mod:`pendulum.theory.multiscale_derivation` (the steps) and
-:mod:`pendulum.theory.multiscale_printed` (the paper's printed equations), so
+Shared by :mod:`pendulum.theory.multiscale.steps` (the steps) and
+:mod:`pendulum.theory.multiscale.printed` (the paper's printed equations), so
 that both are written in the same symbols and ``derived - printed`` can be
 simplified to zero. Importing this module imports SymPy.
 """
@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .. import lagrangian as _lag
+from ... import lagrangian as _lag
 
 __all__ = [
     "eps",
@@ -32,6 +32,10 @@ __all__ = [
     "Abar",
     "B",
     "Bbar",
+    "x_n",
+    "y_n",
+    "SLOW_TIMES",
+    "OMEGA_TO_KAPPA",
 ]
 
 #: Bookkeeping small parameter of the expansion (amplitudes are ``eps a0``, ``eps b0``).
@@ -51,9 +55,11 @@ A = sp.Function("A")
 Abar = sp.Function(r"\bar{A}")
 B = sp.Function("B")
 Bbar = sp.Function(r"\bar{B}")
-_xn = [sp.Function(f"x_{n}") for n in (1, 2, 3)]
-_yn = [sp.Function(f"y_{n}") for n in (1, 2, 3)]
-_SLOW = (T0, T1, T2)
+#: The unknowns of orders 1, 2, 3 of the expansion, functions of the slow times.
+x_n = [sp.Function(f"x_{n}") for n in (1, 2, 3)]
+y_n = [sp.Function(f"y_{n}") for n in (1, 2, 3)]
+#: The time scales ``T0 = t``, ``T1 = eps t``, ``T2 = eps**2 t``.
+SLOW_TIMES = (T0, T1, T2)
 
 #: ``omega`` back to ``kappa``.
-_OMEGA_TO_KAPPA = {omega: sp.sqrt(1 - kappa)}
+OMEGA_TO_KAPPA = {omega: sp.sqrt(1 - kappa)}

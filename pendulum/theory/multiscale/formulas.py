@@ -5,12 +5,12 @@
 amplitudes ``(a, b)``: the frequencies defined after Eq. (36)
 (``eq:full x3``), the period Eq. (40) (``eq:T``) and the modulation depths
 of Eq. (39) (``eq:x & y final``). :func:`predict` solves the release
-equations (:mod:`pendulum.theory.multiscale_roots`) and returns the same
+equations (:mod:`pendulum.theory.multiscale.roots`) and returns the same
 :class:`~pendulum.records.Modulation` record that :func:`pendulum.modulation`
 measures from a simulation; :func:`trajectory` is the analytic ``x(t), y(t)``.
 
 Numbers only: this module does not import SymPy. The derivation of these
-formulas is :mod:`pendulum.theory.multiscale_derivation`.
+formulas is :mod:`pendulum.theory.multiscale.steps`.
 """
 
 from __future__ import annotations
@@ -19,12 +19,11 @@ import math
 
 import numpy as np
 
-from ..records import Modulation, Trajectory
-from .inputs import kappa_value as _kappa
-from .inputs import kappa_values as _check_kappa_array
-from .inputs import plain
-from .inputs import real_values as _amp
-from .multiscale_roots import NoPhysicalRoot, amplitude_roots, amplitudes, check_release
+from ..._checks import check_finite_values as _amp
+from ..._checks import check_kappa, check_release, plain
+from ..._checks import check_kappas as _check_kappa_array
+from ...records import Modulation, Trajectory
+from .roots import NoPhysicalRoot, amplitude_roots, amplitudes
 
 __all__ = [
     "NoPhysicalRoot",
@@ -56,7 +55,7 @@ SIGMA_FORMS = ("first-order", "printed", "exact-kappa")
 def _check_form(form):
     if form not in SIGMA_FORMS:
         valid = ", ".join(map(repr, SIGMA_FORMS))
-        raise ValueError(f"form must be one of {valid}; got {plain(form)}")
+        raise ValueError(f"form must be one of {valid}; got {plain(form, exact=True)}")
 
 
 def _out(v):
@@ -188,7 +187,7 @@ def _lines(kappa, x0, y0, form):
     """Amplitudes and frequencies of the four lines of ``eq:x & y final``."""
     _check_form(form)
     a_, b_ = amplitudes(kappa, x0, y0)
-    kappa = _kappa(kappa)
+    kappa = check_kappa(kappa, whole_range=True)
     sx, sy = sigma_x(kappa, a_, b_, form=form), sigma_y(kappa, a_, b_, form=form)
     cx = (1 - kappa) * a_ * b_**2 / (2 * b_**2 - a_**2 - 4 * kappa)
     cy = (1 - kappa) * a_**2 * b_ / (2 * a_**2 - b_**2 + 4 * kappa)
@@ -308,10 +307,12 @@ def predict_from_amplitudes(
     for motion along an axis.
     """
     _check_form(form)
-    kappa = _kappa(kappa)
+    kappa = check_kappa(kappa, whole_range=True)
     a, b = _amp("a", a), _amp("b", b)
     if np.ndim(a) or np.ndim(b):
-        raise ValueError(f"a and b must be scalars; got a={plain(a)}, b={plain(b)}")
+        raise ValueError(
+            f"a and b must be scalars; got a={plain(a, exact=True)}, b={plain(b, exact=True)}"
+        )
     info = {"a": a, "b": b, "kappa": kappa, "form": form}
     info.update(meta or {})
     if a == 0 and b == 0:

@@ -30,11 +30,11 @@ The steps, each a function the book can call and show:
 7. :func:`period_polynomial` — on a level ``K = E``,
    ``(dP/dt)^2 = 16 g^2 P^2 Q^2 - 4 (E - F)^2``: the period is the quadrature
    ``T = 2 int dP / sqrt(...)`` between the two roots that bracket the
-   release (:mod:`pendulum.theory.slowflow_order2` evaluates it).
+   release (:mod:`pendulum.theory.slowflow.order2` evaluates it).
 
 :func:`first_order_identity` is the symbolic consistency check: ``K1`` at
 leading order in ``kappa`` is ``-1/2`` of the first-order slow Hamiltonian of
-:mod:`pendulum.theory.slowflow_derivation` under ``A = sqrt(2) abar`` (the
+:mod:`pendulum.theory.slowflow.derivation` under ``A = sqrt(2) abar`` (the
 course's ``x = Re(A e^{it})`` against ``x = sqrt(2) Re(a)``). Importing this
 module imports SymPy.
 """
@@ -43,7 +43,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .. import lagrangian as _lag
+from ... import lagrangian as _lag
 
 __all__ = [
     "MODELS",
@@ -83,7 +83,7 @@ a, abar, b, bbar = sp.symbols(r"a \bar{a} b \bar{b}")
 P, Q, E = sp.symbols("P Q E", real=True)
 _x, _y, _px, _py = sp.symbols("x y P_x P_y", real=True)
 _X, _Y, _PX, _PY = sp.symbols("X Y P_X P_Y", real=True)
-_cached = _lag._cached
+_cached = _lag.cached
 _VARS = (a, abar, b, bbar)
 
 
@@ -266,10 +266,10 @@ def first_order_identity(model: str = "reduced") -> sp.Expr:
 
     ``K1`` with ``a -> eps a`` etc., ``c -> sqrt(1 - eps^2 kappa)``, to order
     ``eps^4``, minus ``-(1/2) K_1st(A = sqrt(2) abar, B = sqrt(2) bbar)`` from
-    :func:`pendulum.theory.slowflow_derivation.slow_hamiltonian` with its
+    :func:`pendulum.theory.slowflow.derivation.slow_hamiltonian` with its
     detuning ``delta = kappa/2`` (also scaled by ``eps^2``).
     """
-    from . import slowflow_derivation as sd
+    from . import derivation as sd
 
     K1 = first_order(model)["K1"]
     e = K1.subs({v: eps * v for v in _VARS}, simultaneous=True)

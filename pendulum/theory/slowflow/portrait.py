@@ -2,7 +2,7 @@
 
 With ``N = |A|² + |B|²`` fixed, the slow flow (:mod:`pendulum.theory.slowflow`)
 has one degree of freedom, ``p = |A|²`` and ``ψ = 2 (arg B − arg A)``, and the
-Hamiltonian (:func:`pendulum.theory.slowflow_derivation.hamiltonian_p_psi`)
+Hamiltonian (:func:`pendulum.theory.slowflow.derivation.hamiltonian_p_psi`)
 
 ``H(p, ψ) = 2δ p − 2g p (N − p)(1 − cos ψ)``,  ``dψ/dt = ∂H/∂p``, ``dp/dt = −∂H/∂ψ``.
 
@@ -38,7 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import slowflow as _sf
+from .common import check_release, coefficients, detuning
 
 __all__ = ["Portrait", "portrait", "release_level", "release_curve", "separatrix", "level"]
 
@@ -102,12 +102,12 @@ def level(P, psi, mu: float):
 
 
 def _mu(kappa, x0, y0, model):
-    kappa, x0, y0 = _sf._check(kappa, x0, y0)
-    coef = _sf._coefficients(model)
+    kappa, x0, y0 = check_release(kappa, x0, y0)
+    coef = coefficients(model)
     N = x0 * x0 + y0 * y0
     if N == 0:
         raise ValueError("x0 and y0 are both 0: there is no motion to draw; give x0**2 + y0**2 > 0")
-    return kappa, x0, y0, N, _sf.detuning(kappa) / (coef.coupling * N)
+    return kappa, x0, y0, N, detuning(kappa) / (coef.coupling * N)
 
 
 def release_level(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> float:

@@ -39,7 +39,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .. import lagrangian as _lag
+from ... import lagrangian as _lag
 
 __all__ = [
     "eps",
@@ -87,7 +87,7 @@ delta = sp.Symbol("delta", positive=True)
 MODELS = ("reduced", "sphere")
 
 _z = sp.Symbol("z")  # e^{it}
-_cached = _lag._cached
+_cached = _lag.cached
 
 
 def _check(model):

@@ -4,7 +4,7 @@ Each function performs one step of the paper's section III B on the
 equations of :func:`pendulum.lagrangian.reduced_equations` and returns SymPy
 objects, so that chapter 5 of the book can run the derivation live. The
 paper's printed form of each step is in
-:mod:`pendulum.theory.multiscale_printed`; the tests
+:mod:`pendulum.theory.multiscale.printed`; the tests
 (``tests/test_multiscale.py``) show ``derived - printed`` is zero, or record
 the difference in :mod:`pendulum.errata`.
 
@@ -35,8 +35,8 @@ then truncates at first order in ``kappa`` the tests show the two agree to
 that order (:data:`pendulum.errata.APPROXIMATIONS`).
 
 The numbers (the formulas evaluated, the release equations solved) are in
-:mod:`pendulum.theory.multiscale_formulas` and
-:mod:`pendulum.theory.multiscale_roots`, which do not import SymPy.
+:mod:`pendulum.theory.multiscale.formulas` and
+:mod:`pendulum.theory.multiscale.roots`, which do not import SymPy.
 """
 
 from __future__ import annotations
@@ -46,10 +46,10 @@ from typing import Any
 
 import sympy as sp
 
-from .. import lagrangian as _lag
-from .multiscale_symbols import (
-    _OMEGA_TO_KAPPA,
-    _SLOW,
+from ... import lagrangian as _lag
+from .symbols import (
+    OMEGA_TO_KAPPA,
+    SLOW_TIMES,
     T0,
     T1,
     T2,
@@ -57,8 +57,6 @@ from .multiscale_symbols import (
     Abar,
     B,
     Bbar,
-    _xn,
-    _yn,
     a,
     a0,
     b,
@@ -71,6 +69,8 @@ from .multiscale_symbols import (
     sigma_y_sym,
     t,
     theta0,
+    x_n,
+    y_n,
 )
 
 __all__ = [
@@ -105,12 +105,12 @@ __all__ = [
     "derivation",
 ]
 
-_cached = _lag._cached  # memoise derivations, copying dict results
+_cached = _lag.cached  # memoise derivations, copying dict results
 
 
 def to_kappa(expr):
     """Rewrite ``omega`` as ``sqrt(1 - kappa)`` (even powers become polynomials)."""
-    return sp.expand(sp.sympify(expr).subs(_OMEGA_TO_KAPPA))
+    return sp.expand(sp.sympify(expr).subs(OMEGA_TO_KAPPA))
 
 
 def first_order_in(expr, small=(kappa,), order: int = 1):
@@ -138,8 +138,8 @@ def time_derivative(f, n: int = 1):
 
 def expansion(var: str = "x"):
     """``eq:x expansion`` with ``m = 2``: ``eps x_1 + eps**2 x_2 + eps**3 x_3``."""
-    fs = _xn if var == "x" else _yn
-    return sum(eps ** (n + 1) * fs[n](*_SLOW) for n in range(3))
+    fs = x_n if var == "x" else y_n
+    return sum(eps ** (n + 1) * fs[n](*SLOW_TIMES) for n in range(3))
 
 
 def _truncated_expand(expr, order: int):
@@ -201,7 +201,7 @@ def order_equations() -> dict[int, dict[str, sp.Eq]]:
         ser = _truncated_expand(res.xreplace(fw), 3)
         for n in (1, 2, 3):
             coeff = sp.expand(ser.coeff(eps, n).xreplace(bw))
-            fn = (_xn if var == "x" else _yn)[n - 1](*_SLOW)
+            fn = (x_n if var == "x" else y_n)[n - 1](*SLOW_TIMES)
             stiff = (1 - kappa) if var == "x" else 1
             lhs = sp.diff(fn, T0, 2) + stiff * fn
             out[n][var] = sp.Eq(lhs, sp.expand(lhs - coeff))
@@ -252,9 +252,9 @@ def first_order_solution(slow=(T1, T2)) -> dict[str, sp.Expr]:
 
 def _substitute(expr, sol: dict[str, sp.Expr], order2_zero: bool = True):
     """Put the first-order solution (and ``x_2 = y_2 = 0``) into an order equation."""
-    rule = {_xn[0](*_SLOW): sol["x"], _yn[0](*_SLOW): sol["y"]}
+    rule = {x_n[0](*SLOW_TIMES): sol["x"], y_n[0](*SLOW_TIMES): sol["y"]}
     if order2_zero:
-        rule.update({_xn[1](*_SLOW): 0, _yn[1](*_SLOW): 0})
+        rule.update({x_n[1](*SLOW_TIMES): 0, y_n[1](*SLOW_TIMES): 0})
     out = expr.subs(rule).doit()
     return sp.expand(out.subs(kappa, 1 - omega**2))
 
@@ -588,9 +588,9 @@ def derivation() -> list[Step]:
     """The whole derivation, step by step (runs the SymPy work; a few seconds).
 
     Each :class:`Step` pairs the derived result with the paper's printed form
-    from :mod:`pendulum.theory.multiscale_printed`.
+    from :mod:`pendulum.theory.multiscale.printed`.
     """
-    from .multiscale_printed import (
+    from .printed import (
         paper_final_solution,
         paper_first_order_solution,
         paper_modulation_period,
@@ -610,7 +610,7 @@ def derivation() -> list[Step]:
         Step(
             "eq:derivitive expansion",
             "time derivative on three time scales",
-            time_derivative(sp.Function("f")(*_SLOW)),
+            time_derivative(sp.Function("f")(*SLOW_TIMES)),
         ),
         Step("eq:x expansion", "expansion of the solution (m = 2)", expansion("x")),
         Step(
@@ -720,7 +720,7 @@ def secular_contributions(var: str = "x") -> dict[sp.Expr, sp.Expr]:
     """
     res = omega if var == "x" else sp.S.One
     sol = first_order_solution(slow=(T2,))
-    unknowns = [f(*_SLOW) for f in (*_xn, *_yn)]
+    unknowns = [f(*SLOW_TIMES) for f in (*x_n, *y_n)]
     grouped: dict[sp.Expr, sp.Expr] = {}
     for term in sp.Add.make_args(sp.expand(order_equations()[3][var].rhs)):
         coeff, part = term.as_independent(*unknowns, as_Add=False)

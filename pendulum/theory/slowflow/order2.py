@@ -3,7 +3,7 @@
 The first-order slow flow (:mod:`pendulum.theory.slowflow`) averages the
 quartic Lagrangian; its error in the modulation period grows like the
 amplitude squared. This module evaluates the Lie-series normal form of
-:mod:`pendulum.theory.slowflow_order2_derivation`, which keeps the sextic
+:mod:`pendulum.theory.slowflow.order2_derivation`, which keeps the sextic
 Hamiltonian terms, the second-order bracket ``(1/2){H1 + K1, W1}`` and the
 near-identity transformation of the release point, with the detuning and the
 ``kappa`` dependence of every coefficient exact (``c = sqrt(1 - kappa)``).
@@ -30,9 +30,10 @@ from functools import cache
 
 import numpy as np
 
-from ..records import Modulation
-from . import slowflow as _sf
-from .inputs import plain
+from ..._checks import plain
+from ...records import Modulation
+from . import first_order
+from .common import MODELS, check_release, coefficients, detuning
 
 __all__ = [
     "MODELS",
@@ -46,8 +47,6 @@ __all__ = [
     "CORRECTION_MAX",
 ]
 
-MODELS = _sf.MODELS
-
 #: Smallest share ``min(|zeta_a|^2, |zeta_b|^2)/N`` of the action the quadrature
 #: resolves: nearer an axis the turning points are lost in round-off.
 _SHARE_MIN = 1e-9
@@ -57,7 +56,7 @@ _SHARE_MIN = 1e-9
 def _compiled(model):
     import sympy as sp
 
-    from . import slowflow_order2_derivation as d
+    from . import order2_derivation as d
 
     if model not in d.MODELS:
         raise ValueError(f"model must be one of {', '.join(map(repr, MODELS))}; got {model!r}")
@@ -82,7 +81,7 @@ def _compiled(model):
 
 
 def _model(model):
-    _sf._coefficients(model)  # the ValueError naming the valid models
+    coefficients(model)  # the ValueError naming the valid models
     return _compiled(model)
 
 
@@ -93,7 +92,7 @@ def slow_release(kappa: float, x0: float, y0: float, *, model: str = "reduced"):
     (real: at rest), mapped by ``zeta = z - {z, W1}``.
     """
     f = _model(model)
-    kappa, x0, y0 = _sf._check(kappa, x0, y0)
+    kappa, x0, y0 = check_release(kappa, x0, y0)
     cc = math.sqrt(1 - kappa)
     a0 = x0 / math.sqrt(2 * cc)
     b0 = y0 / math.sqrt(2)
@@ -161,15 +160,15 @@ def period(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> flo
     from scipy.integrate import quad
 
     f = _model(model)
-    kappa, x0, y0 = _sf._check(kappa, x0, y0)
+    kappa, x0, y0 = check_release(kappa, x0, y0)
     if kappa == 0 or x0 == 0 or y0 == 0:
         return None
     cc = math.sqrt(1 - kappa)
-    delta = _sf.detuning(kappa)
+    delta = detuning(kappa)
     if 0.5 * (x0 * x0 / cc + y0 * y0) < 1e-17 * min(1.0, delta):
         # The second-order terms change T by a relative O(N (1 + N/delta)): below the
         # round-off of T here, where the quadrature's polynomial would overflow.
-        return _sf.period(kappa, x0, y0, model=model)
+        return first_order.period(kappa, x0, y0, model=model)
     za, zb = slow_release(kappa, x0, y0, model=model)
     N = abs(za) ** 2 + abs(zb) ** 2
     u0 = abs(za) ** 2 / N
@@ -177,7 +176,8 @@ def period(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> flo
     if share < _SHARE_MIN:
         name, big = ("x0", y0) if u0 < 0.5 else ("y0", x0)
         raise ValueError(
-            f"the release x0={plain(x0)}, y0={plain(y0)} is too close to an axis for the "
+            f"the release x0={plain(x0, exact=True)}, y0={plain(y0, exact=True)} is too close "
+            "to an axis for the "
             f"second-order quadrature in double precision: the smaller share of the action "
             f"is {share:.3g}, below {_SHARE_MIN:g} (use |{name}| >= "
             f"{abs(big) * math.sqrt(_SHARE_MIN):.2g}, or order=1)"
@@ -209,8 +209,8 @@ def period(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> flo
     ]
     if not pairs:  # pragma: no cover - no bounded orbit
         raise ValueError(
-            f"the second-order slow flow has no bounded orbit at kappa={plain(kappa)}, "
-            f"x0={plain(x0)}, y0={plain(y0)}"
+            f"the second-order slow flow has no bounded orbit at kappa={plain(kappa, exact=True)}, "
+            f"x0={plain(x0, exact=True)}, y0={plain(y0, exact=True)}"
         )
     ua, ub = pairs[0]
     S, _ = divmod(R, Pol([-ua, 1.0]) * Pol([ub, -1.0]))
@@ -221,7 +221,8 @@ def period(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> flo
         if not value > 0:  # pragma: no cover - round-off beyond the guards above
             raise ValueError(
                 f"the second-order period is not resolved in double precision at "
-                f"kappa={plain(kappa)}, x0={plain(x0)}, y0={plain(y0)}; use order=1"
+                f"kappa={plain(kappa, exact=True)}, x0={plain(x0, exact=True)}, "
+                f"y0={plain(y0, exact=True)}; use order=1"
             )
         return 2.0 / math.sqrt(value)
 
@@ -300,7 +301,7 @@ def predict(kappa: float, x0: float, y0: float, *, model: str = "reduced") -> Mo
     ValueError
         For invalid input and a release too close to an axis (see :func:`period`).
     """
-    first = _sf.predict(kappa, x0, y0, model=model, order=1)
+    first = first_order.predict(kappa, x0, y0, model=model)
     meta = dict(first.meta)
     meta.update(order=2, second_order_fields=("period", "delta_sigma"))
     if first.period is None:
@@ -321,7 +322,7 @@ def validity(kappa, x0, y0, *, model: str = "reduced", strict: bool = False) -> 
     (:func:`pendulum.theory.slowflow.validity`) and where :func:`predict`
     falls back to the first order.
     """
-    reason = _sf.validity(kappa, x0, y0, model=model, strict=strict)
+    reason = first_order.validity(kappa, x0, y0, model=model, strict=strict)
     if reason is not None:
         return reason
     try:
