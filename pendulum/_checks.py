@@ -27,6 +27,7 @@ __all__ = [
     "plain",
     "check_finite",
     "check_finite_values",
+    "check_finite_array",
     "check_positive",
     "check_int",
     "check_kappa",
@@ -98,6 +99,31 @@ def check_finite_values(name: str, value):
     if not np.all(np.isfinite(v)):
         raise ValueError(msg)
     return v
+
+
+def check_finite_array(name: str, values) -> np.ndarray:
+    """Return ``values`` as a float array, or raise naming the first non-finite sample.
+
+    Raises
+    ------
+    ValueError
+        ``"<name> holds a non-finite value (nan) at index 17; ..."``.
+    """
+    a = np.asarray(values)
+    if np.iscomplexobj(a):
+        raise ValueError(f"{name} must be real; got a complex array")
+    try:
+        a = a.astype(float, copy=False)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must hold real numbers; got dtype {a.dtype}") from None
+    bad = ~np.isfinite(a)
+    if bad.any():
+        k = int(np.flatnonzero(bad.ravel())[0])
+        raise ValueError(
+            f"{name} holds a non-finite value ({a.ravel()[k]}) at index {k} "
+            f"(of {a.size}); every sample must be finite"
+        )
+    return a
 
 
 def check_positive(name: str, value) -> float:

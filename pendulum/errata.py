@@ -212,7 +212,7 @@ def all_entries() -> tuple[Erratum, ...]:
     return ERRATA + APPROXIMATIONS
 
 
-def as_markdown(entries=None) -> str:
+def as_markdown(*, entries=None) -> str:
     """A Markdown table (label, printed, derived, test) for the book.
 
     Parameters

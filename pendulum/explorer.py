@@ -350,7 +350,7 @@ def compute(
             res.numerics = _measure(traj, damping, res)
         res.notes.extend(str(w.message) for w in caught)
         res.timings["modulation"] = time.perf_counter() - t0
-        res.spectra = {c: spectrum(traj, c) for c in ("x", "y")}
+        res.spectra = {c: spectrum(traj, component=c) for c in ("x", "y")}
         if overlays:
             res.overlay = _overlay(kappa, x0, y0, traj.t)
         if damping:
@@ -420,7 +420,7 @@ class NormalModes:
 
 def normal_modes(kappa: float, *, gamma: float = DEFAULT_GAMMA) -> NormalModes:
     """The normal modes at ``kappa`` (``0 < kappa < 1``), first order and measured."""
-    p = Params.from_dimensionless(kappa, gamma)
+    p = Params.from_dimensionless(kappa, gamma=gamma)
     wx = p.omega_x / p.omega_y
     t_prec = math.pi / (1 - wx)
     n = int(min(max(20 * t_prec, 400), 40000))  # smooth curves at any κ

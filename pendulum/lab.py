@@ -199,9 +199,9 @@ def _check_measurement(measurement) -> None:
 
 
 def _label(source: str) -> str:
-    from .labels import SOURCE_LABELS
+    from .labels import source_label
 
-    return SOURCE_LABELS.get(source, source)
+    return source_label(source)
 
 
 def _exact_period(measurement: MeasuredModulation) -> tuple[float | None, str]:

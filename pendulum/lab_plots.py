@@ -21,7 +21,7 @@ from matplotlib.patches import Rectangle as mpl_rect
 
 from .lab import ErrorMap
 from .lab_result import MeasuredModulation
-from .labels import COMPONENT_COLORS, SOURCE_LABELS
+from .labels import COMPONENT_COLORS, source_label
 from .plots.style import axes_or_new, styled, tidy
 from .records import Trajectory
 
@@ -93,7 +93,7 @@ def error_map(result: ErrorMap, theory: str, ax=None, limit: float = 0.3):
         )
     ticks = [t for t in (0.003, 0.01, 0.03, 0.1, 0.3) if t <= limit]
     cb = fig.colorbar(mesh, ax=ax, extend="both", ticks=[-t for t in ticks[::-1]] + [0] + ticks)
-    cb.set_label(f"relative error in $T$, {SOURCE_LABELS.get(theory, theory)}")
+    cb.set_label(f"relative error in $T$, {source_label(theory)}")
     cb.ax.yaxis.set_major_formatter(_percent())
     if np.nanmin(np.abs(err)) < 0.01 < np.nanmax(np.abs(err)):
         ax.contour(A, K, _away_from_poles(err), levels=[0.01], colors="k",

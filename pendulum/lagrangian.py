@@ -140,7 +140,7 @@ def cached(func):
 
 
 # -------------------------------------------------------------- Lagrangians
-def coordinates(exact: bool = False) -> dict[str, sp.Expr]:
+def coordinates(*, exact: bool = False) -> dict[str, sp.Expr]:
     """The bob's Cartesian coordinates with respect to ``O``.
 
     Implements ``x_c = X + x``, ``y_c = y`` and ``eq:coordinate_zc``.
@@ -163,27 +163,27 @@ def coordinates(exact: bool = False) -> dict[str, sp.Expr]:
     return {"x_c": X + x, "y_c": y, "z_c": z_c}
 
 
-def kinetic_energy(exact: bool = False) -> sp.Expr:
+def kinetic_energy(*, exact: bool = False) -> sp.Expr:
     """``T = m (xc'^2 + yc'^2 + zc'^2)/2 + M* X'^2/2`` (rod as effective mass)."""
-    c = coordinates(exact)
+    c = coordinates(exact=exact)
     return (
         sp.Rational(1, 2) * m * (_d(c["x_c"]) ** 2 + _d(c["y_c"]) ** 2 + _d(c["z_c"]) ** 2)
         + sp.Rational(1, 2) * M_star * _d(X) ** 2
     )
 
 
-def potential_energy(exact: bool = False) -> sp.Expr:
+def potential_energy(*, exact: bool = False) -> sp.Expr:
     """``V = m g z_c + k X^2/2`` (rod as effective spring)."""
-    return m * g * coordinates(exact)["z_c"] + sp.Rational(1, 2) * k * X**2
+    return m * g * coordinates(exact=exact)["z_c"] + sp.Rational(1, 2) * k * X**2
 
 
-def lagrangian(exact: bool = False) -> sp.Expr:
+def lagrangian(*, exact: bool = False) -> sp.Expr:
     """The Lagrangian ``L = T - V`` built from the coordinates.
 
     With ``exact=False`` this is ``eq:Lxy``; with ``exact=True`` nothing is
     truncated (the string geometry is exact).
     """
-    return kinetic_energy(exact) - potential_energy(exact)
+    return kinetic_energy(exact=exact) - potential_energy(exact=exact)
 
 
 def paper_lagrangian() -> sp.Expr:
@@ -222,7 +222,7 @@ def _to_frequencies(expr: sp.Expr) -> sp.Expr:
 
 
 @cached
-def equations_of_motion(exact: bool = False) -> dict[str, sp.Expr]:
+def equations_of_motion(*, exact: bool = False) -> dict[str, sp.Expr]:
     """Euler-Lagrange equations of ``eq:Lxy`` (or the exact Lagrangian).
 
     Divided by ``m`` and written with ``omega_y**2 = g/l``,
@@ -233,7 +233,7 @@ def equations_of_motion(exact: bool = False) -> dict[str, sp.Expr]:
     dict
         ``{"x": ..., "y": ..., "X": ...}``; each expression equals zero.
     """
-    el = euler_lagrange(lagrangian(exact), (x, y, X))
+    el = euler_lagrange(lagrangian(exact=exact), (x, y, X))
     return {name: _to_frequencies(e / m) for name, e in zip(("x", "y", "X"), el, strict=True)}
 
 
@@ -327,7 +327,7 @@ def paper_characteristic_equation() -> sp.Expr:
 
 
 @cached
-def characteristic_roots(order: int = 1) -> dict[str, sp.Expr]:
+def characteristic_roots(*, order: int = 1) -> dict[str, sp.Expr]:
     """The roots ``lambda**2`` of the characteristic equation, expanded in ``kappa``.
 
     The quadratic in ``lambda**2`` is solved exactly, with
@@ -383,7 +383,7 @@ def amplitude_ratios() -> dict[str, sp.Expr]:
 
     Uses ``omega_X**2 = omega_y**2/kappa``.
     """
-    roots = characteristic_roots(1)
+    roots = characteristic_roots(order=1)
     out = {}
     for name in ("minus", "plus"):
         r = amplitude_ratio(roots[name]).subs(omega_X, omega_y / sp.sqrt(kappa))
@@ -477,7 +477,7 @@ def _quadratic_part(L: sp.Expr, coords) -> sp.Expr:
     return sp.expand(L.xreplace(scale)).coeff(delta, 2)
 
 
-def model_lagrangian(name: str, rigid: bool = False) -> sp.Expr:
+def model_lagrangian(name: str, *, rigid: bool = False) -> sp.Expr:
     """Dimensionless Lagrangian of a numerical model of :mod:`pendulum.models`.
 
     Parameters
@@ -525,7 +525,7 @@ def _symbolise(exprs, coords):
 
 
 @cached
-def model_equations(name: str, rigid: bool = False):
+def model_equations(name: str, *, rigid: bool = False):
     """Euler-Lagrange equations of a model in mass-matrix form ``M a = f``.
 
     Returns
@@ -542,20 +542,20 @@ def model_equations(name: str, rigid: bool = False):
     coords = MODEL_COORDINATES[name]
     if rigid:
         coords = (x, y)
-    el = euler_lagrange(model_lagrangian(name, rigid), coords)
+    el = euler_lagrange(model_lagrangian(name, rigid=rigid), coords)
     exprs, acc = _symbolise(el, coords)
     M, f = sp.linear_eq_to_matrix(exprs, acc)
     return coords, M, f, acc
 
 
 @cached
-def model_accelerations(name: str, rigid: bool = False) -> list[sp.Expr]:
+def model_accelerations(name: str, *, rigid: bool = False) -> list[sp.Expr]:
     """The accelerations solved from :func:`model_equations` (``M.LUsolve(f)``)."""
-    _, M, f, _ = model_equations(name, rigid)
+    _, M, f, _ = model_equations(name, rigid=rigid)
     return list(M.LUsolve(f))
 
 
-def lambdify_rhs(name: str, rigid: bool = False) -> Callable:
+def lambdify_rhs(name: str, *, rigid: bool = False) -> Callable:
     """Compile the derived equations into a first-order right-hand side.
 
     Returns
@@ -569,7 +569,7 @@ def lambdify_rhs(name: str, rigid: bool = False) -> Callable:
     names = {x: "x", y: "y", X: "X"}
     pos = [STATE_SYMBOLS[names[q]] for q in coords]
     vel = [STATE_SYMBOLS["v" + names[q]] for q in coords]
-    acc = model_accelerations(name, rigid)
+    acc = model_accelerations(name, rigid=rigid)
     f = sp.lambdify([*pos, *vel, kappa, gamma], [*vel, *acc], modules="math", cse=True)
 
     def rhs(state, kappa_value, gamma_value):

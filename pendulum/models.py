@@ -341,7 +341,7 @@ def model_names() -> tuple[str, ...]:
     return tuple(MODELS)
 
 
-def get_model(name: str, kappa: float | None = None) -> Model:
+def get_model(name: str, *, kappa: float | None = None) -> Model:
     """Return the model called ``name``.
 
     Parameters
@@ -410,7 +410,7 @@ def damped_rhs(model: Model, state: list, kappa, gamma, damping, sqrt) -> list:
     return derivs + [dissipation_rate(model, s, kappa, gamma, damping)]
 
 
-def float_rhs(model: Model, kappa: float, gamma: float, damping: float = 0.0) -> Callable:
+def float_rhs(model: Model, kappa: float, gamma: float, *, damping: float = 0.0) -> Callable:
     """A fast ``f(t, state) -> list`` on Python floats, for scipy.
 
     With ``damping`` the state carries the dissipated work last (see

@@ -46,7 +46,7 @@ _MAX_STEPS = 100
 _XTOL = 1e-15
 
 
-def window(N: int, order: int = 2) -> np.ndarray:
+def window(N: int, *, order: int = 2) -> np.ndarray:
     """Hann window of order ``order`` over ``N`` samples, normalised to mean 1.
 
     ``c_p (1 + cos(2 pi (n - m) / N))**p`` with ``c_p = 2**p p!**2 / (2p)!``
@@ -197,7 +197,7 @@ def naff(z, n_lines: int, *, order: int = 2) -> tuple[np.ndarray, np.ndarray]:
         raise ValueError(f"order must be an integer >= 1; got {order!r}")
     N = len(z)
     n = np.arange(N, dtype=float)
-    w = window(N, order)
+    w = window(N, order=order)
     amps = np.empty(int(n_lines), dtype=complex)
     freqs = np.empty(int(n_lines))
     for k in range(int(n_lines)):

@@ -72,7 +72,7 @@ class Params:
 
     @classmethod
     def from_dimensionless(
-        cls, kappa: float, gamma: float = 0.1, l: float = 1.0, m: float = 1.0, g: float = 9.81
+        cls, kappa: float, *, gamma: float = 0.1, l: float = 1.0, m: float = 1.0, g: float = 9.81
     ) -> Params:
         """Build an apparatus with given ``kappa`` and ``gamma``.
 

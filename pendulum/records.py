@@ -17,9 +17,10 @@ from typing import Any
 
 import numpy as np
 
+from ._checks import check_finite_array
 from .labels import FIELD_SYMBOLS
 
-__all__ = ["Trajectory", "Modulation", "MODULATION_FIELDS", "check_finite_array", "CLOCK_RTOL"]
+__all__ = ["Trajectory", "Modulation", "MODULATION_FIELDS", "CLOCK_RTOL"]
 
 #: A record is evenly sampled when no sample time is further than this
 #: fraction of the mean step from the even grid ``linspace(t[0], t[-1], n)``.
@@ -30,31 +31,6 @@ CLOCK_RTOL = 1e-6
 
 #: The sampled arrays of a :class:`Trajectory`.
 _ARRAYS = ("t", "x", "y", "vx", "vy", "X", "vX", "dissipated")
-
-
-def check_finite_array(name: str, values) -> np.ndarray:
-    """Return ``values`` as a float array, or raise naming the first non-finite sample.
-
-    Raises
-    ------
-    ValueError
-        ``"<name> holds a non-finite value (nan) at index 17; ..."``.
-    """
-    a = np.asarray(values)
-    if np.iscomplexobj(a):
-        raise ValueError(f"{name} must be real; got a complex array")
-    try:
-        a = a.astype(float, copy=False)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must hold real numbers; got dtype {a.dtype}") from None
-    bad = ~np.isfinite(a)
-    if bad.any():
-        k = int(np.flatnonzero(bad.ravel())[0])
-        raise ValueError(
-            f"{name} holds a non-finite value ({a.ravel()[k]}) at index {k} "
-            f"(of {a.size}); every sample must be finite"
-        )
-    return a
 
 
 #: Field names of :class:`Modulation` that hold the paper's quantities.
@@ -268,7 +244,7 @@ class Trajectory:
         """True when every sample time is within :data:`CLOCK_RTOL` steps of the even grid."""
         return self.clock_deviation <= CLOCK_RTOL
 
-    def check_clock(self, what: str = "this analysis") -> None:
+    def check_clock(self, *, what: str = "this analysis") -> None:
         """Raise unless the record is evenly sampled (:attr:`evenly_sampled`).
 
         Raises
@@ -298,7 +274,7 @@ class Trajectory:
             If the record is not evenly sampled (see :meth:`check_clock`);
             :attr:`mean_dt` is the mean step of any record.
         """
-        self.check_clock("Trajectory.dt")
+        self.check_clock(what="Trajectory.dt")
         return float(self.t[1] - self.t[0])
 
     def resample(self, dt: float) -> Trajectory:
@@ -316,7 +292,7 @@ class Trajectory:
         """
         from scipy.interpolate import CubicSpline
 
-        from .params import check_finite, plain
+        from ._checks import check_finite, plain
 
         dt = check_finite("dt", dt)
         span = float(self.t[-1] - self.t[0])
@@ -361,7 +337,7 @@ class Trajectory:
         """
         from .models import get_model
 
-        if self.X is None or not get_model(self.model, self.kappa).has_rod:
+        if self.X is None or not get_model(self.model, kappa=self.kappa).has_rod:
             return [self.x, self.y, self.vx, self.vy]
         return [self.x, self.y, self.X, self.vx, self.vy, self.vX]
 
@@ -369,7 +345,7 @@ class Trajectory:
         """The model's conserved energy at each sample."""
         from .models import get_model
 
-        return get_model(self.model, self.kappa).energy(self.state(), self.kappa, self.gamma)
+        return get_model(self.model, kappa=self.kappa).energy(self.state(), self.kappa, self.gamma)
 
     def energy_drift(self) -> float:
         """Maximum relative deviation of the energy from its initial value.
@@ -395,7 +371,7 @@ class Trajectory:
         ValueError
             If the window holds fewer than two samples of the record.
         """
-        from .params import check_finite
+        from ._checks import check_finite
 
         t_start, t_stop = check_finite("t_start", t_start), check_finite("t_stop", t_stop)
         m = (self.t >= t_start) & (self.t <= t_stop)

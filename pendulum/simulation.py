@@ -44,8 +44,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._checks import check_finite, check_gamma, check_int, check_kappa, plain
 from .models import Model, damped_rhs, float_rhs, get_model, model_names
-from .params import check_finite, check_gamma, check_int, check_kappa, plain
 from .progress import progress_bar
 from .records import Trajectory
 
@@ -273,7 +273,7 @@ def estimate_cost(model: str, kappa: float, gamma: float, t_max: float, backend:
     order of magnitude; the limits :data:`MAX_ROD_PERIODS` and
     :data:`MAX_ESTIMATED_SECONDS` are applied to these numbers.
     """
-    m = get_model(model, kappa)
+    m = get_model(model, kappa=kappa)
     periods = t_max * rod_frequency(kappa, gamma) / (2 * math.pi) if m.has_rod else 0.0
     seconds = t_max * _SECONDS_PER_TIME[backend] + periods * _SECONDS_PER_ROD_PERIOD[backend]
     steps = t_max * _STEPS_PER_TIME[m.has_rod] + periods * _STEPS_PER_ROD_PERIOD
@@ -348,7 +348,7 @@ def _prepare(
         )
     backend = _resolve_backend(backend)
     tol = _tol(backend, tol)
-    m = get_model(model, kappa)
+    m = get_model(model, kappa=kappa)
     _check_cost(model, m, kappa, gamma, t_max, n, backend, damping != 0)
     if m.has_rod:
         r = kappa / (1 - kappa) if rod_start == "slow" else 0.0
@@ -496,7 +496,7 @@ def _scipy(run: _Run):
 
         singular.terminal = True
         events = singular
-    f = float_rhs(run.model, run.kappa, run.gamma, run.damping)
+    f = float_rhs(run.model, run.kappa, run.gamma, damping=run.damping)
     budget = max(
         _SCIPY_MIN_BUDGET,
         STEP_FACTOR * estimate_cost(run.name, run.kappa, run.gamma, run.t_max, "scipy")["seconds"],

@@ -22,8 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .params import check_finite, check_int, plain
-from .records import Modulation, Trajectory, check_finite_array
+from ._checks import check_finite, check_finite_array, check_int, plain
+from .records import Modulation, Trajectory
 
 __all__ = [
     "Spectrum",
@@ -134,7 +134,7 @@ def hann(N: int) -> np.ndarray:
     return 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(N) / N)
 
 
-def spectrum(traj: Trajectory, component: str = "x", *, pad: int = 4) -> Spectrum:
+def spectrum(traj: Trajectory, *, component: str = "x", pad: int = 4) -> Spectrum:
     """Hann-windowed FFT amplitude spectrum of one component, for plots.
 
     Parameters
@@ -155,7 +155,7 @@ def spectrum(traj: Trajectory, component: str = "x", *, pad: int = 4) -> Spectru
     if component not in ("x", "y", "X"):
         raise ValueError(f"component must be 'x', 'y' or 'X'; got {plain(component)}")
     sig = getattr(traj, component)
-    traj.check_clock("pendulum.spectrum")
+    traj.check_clock(what="pendulum.spectrum")
     if sig is None:
         raise ValueError(f"component 'X' needs the 'rod' or 'exact' model; got {traj.model!r}")
     pad = check_int("pad", pad, minimum=1)
@@ -395,7 +395,7 @@ def modulation(
         )
     x = check_finite_array("traj.x", traj.x)  # the whole record, before decimation
     y = check_finite_array("traj.y", traj.y)
-    traj.check_clock("pendulum.modulation")  # a spectrum needs one sampling interval
+    traj.check_clock(what="pendulum.modulation")  # a spectrum needs one sampling interval
     stride = max(1, int(round(analysis_dt / traj.dt)))
     meta = dict(traj.params)
     return _measure(

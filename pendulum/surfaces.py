@@ -24,7 +24,7 @@ import math
 import numpy as np
 
 from . import precomputed
-from .params import check_finite
+from ._checks import check_finite
 from .simulation import default_backend, simulate_many
 from .spectral import peaks
 
@@ -54,7 +54,7 @@ def _coefficient(table: dict, model: str) -> float:
     return table[model]
 
 
-def planar_frequency_shift(a, model: str = "reduced"):
+def planar_frequency_shift(a, *, model: str = "reduced"):
     """Small-amplitude frequency shift ``1 − ω`` of a planar swing of amplitude ``a``.
 
     ``a²/4`` on the paraboloid (``"reduced"``), ``a²/16`` on the sphere
@@ -63,7 +63,7 @@ def planar_frequency_shift(a, model: str = "reduced"):
     return _coefficient(FREQUENCY_SHIFT, model) * np.asarray(a, dtype=float) ** 2
 
 
-def precession_rate(a, b, model: str = "reduced"):
+def precession_rate(a, b, *, model: str = "reduced"):
     """Small-amplitude precession rate of an ellipse with semi-axes ``a``, ``b``.
 
     ``ab/2`` on the paraboloid (``"reduced"``), Airy's ``3ab/8`` on the sphere
@@ -79,7 +79,7 @@ def _first_bad(name: str, values: np.ndarray, bad: np.ndarray) -> ValueError:
 
 
 def planar_frequencies(
-    amplitudes, model: str = "reduced", *, t_max: float = 2000.0, **kwargs
+    amplitudes, *, model: str = "reduced", t_max: float = 2000.0, **kwargs
 ) -> np.ndarray:
     """Measured frequency of planar swings of amplitude ``a`` along ``y`` (``kappa = 0``).
 
@@ -115,7 +115,7 @@ def planar_frequencies(
     return np.array([peaks(tr.y, tr.dt, n=1).frequency[0] for tr in trajs])
 
 
-def precession_rates(a, b, model: str = "reduced", *, t_max: float | None = None, **kwargs):
+def precession_rates(a, b, *, model: str = "reduced", t_max: float | None = None, **kwargs):
     """Measured precession rate of a nearly elliptical swing, semi-axes ``a``, ``b``.
 
     Released from ``(a, 0)`` with velocity ``(0, b)`` on a rigid support

@@ -41,7 +41,7 @@ import re
 from collections.abc import Sequence
 
 from .labels import FIELD_SYMBOLS as _FIELD_SYMBOLS
-from .labels import SOURCE_LABELS as _SOURCE_LABELS
+from .labels import source_label
 from .records import MODULATION_FIELDS, Modulation
 
 __all__ = ["Table", "table", "modulation_table", "format_value"]
@@ -306,7 +306,7 @@ def _short(header: str) -> str:
 
 
 def _default_header(m: Modulation) -> str:
-    return _SOURCE_LABELS.get(m.source, m.source)
+    return source_label(m.source)
 
 
 def modulation_table(

@@ -909,8 +909,8 @@ def normal_mode_widget(kappa: float = 0.05, gamma: float = DEFAULT_GAMMA, dpi: i
     """
     _require_widgets()
     kappas = np.linspace(0.005, 0.2, 40)
-    first_order = np.array([Params.from_dimensionless(k, gamma).omega_x for k in kappas])
-    first_order /= Params.from_dimensionless(0.5, gamma).omega_y
+    first_order = np.array([Params.from_dimensionless(k, gamma=gamma).omega_x for k in kappas])
+    first_order /= Params.from_dimensionless(0.5, gamma=gamma).omega_y
     # a few measured points (small kappa makes the rod's fast mode stiff to integrate)
     k_meas = np.linspace(0.02, 0.2, 7)
     meas = np.array([rod_slow_mode(k, gamma=gamma) for k in k_meas])

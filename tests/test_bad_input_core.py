@@ -143,7 +143,7 @@ def _modulation_accepts_numpy_integers():
 
 def _spectrum_accepts_numpy_integers():
     tr = _traj(t_max=500.0)
-    s = spectrum(tr, "y", pad=np.int64(2))
+    s = spectrum(tr, component="y", pad=np.int64(2))
     assert s.omega[np.argmax(s.amplitude)] == pytest.approx(1 - 0.08**2 / 4, abs=0.01)
 
 
@@ -230,8 +230,8 @@ REFUSED = [
     ("Trajectory: lengths differ", lambda: _fake(np.arange(5.0), np.ones(4), np.ones(5)), ValueError, "same length"),
     ("Trajectory: t not increasing", lambda: _fake(np.array([0.0, 1, 1, 2]), np.ones(4), np.ones(4)), ValueError, "strictly increasing"),
     # spectrum, peaks
-    ("spectrum: nan", lambda: spectrum(_with(_traj(t_max=100.0), "x", 3, np.nan), "x"), ValueError, "traj.x holds a non-finite value (nan) at index 3"),
-    ("spectrum: component z", lambda: spectrum(_traj(t_max=100.0), "z"), ValueError, "component must be"),
+    ("spectrum: nan", lambda: spectrum(_with(_traj(t_max=100.0), "x", 3, np.nan), component="x"), ValueError, "traj.x holds a non-finite value (nan) at index 3"),
+    ("spectrum: component z", lambda: spectrum(_traj(t_max=100.0), component="z"), ValueError, "component must be"),
     ("peaks of a constant", lambda: peaks(np.ones(100), 1.0), ValueError, "constant (every sample is 1)"),
     ("peaks of zeros", lambda: peaks(np.zeros(100), 1.0), ValueError, "constant"),
     ("peaks: nan at 17", lambda: peaks(np.r_[np.ones(17), np.nan, np.ones(30)], 1.0), ValueError, "signal holds a non-finite value (nan) at index 17"),

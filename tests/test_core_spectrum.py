@@ -65,7 +65,7 @@ def test_fft_fallback_is_coarser_but_close():
 def test_spectrum_peaks_at_the_tone():
     t, x = _signal([1.0], [0.2], [0.0], dt=0.25, n=40000)
     traj = _fake_trajectory(t, x, x)
-    s = spectrum(traj, "x")
+    s = spectrum(traj, component="x")
     k = np.argmax(s.amplitude)
     assert s.omega[k] == pytest.approx(1.0, abs=2 * math.pi / (4 * 40000 * 0.25))
     assert s.amplitude[k] == pytest.approx(0.2, rel=0.02)

@@ -26,7 +26,7 @@ def test_ch3_by_hand_iteration_gives_the_slow_root():
     A_, B_, C_ = g * k, 1 + (1 + g) * k, 1
     once = -C_ / B_ - A_ * C_**2 / B_**3
     first = sp.series(once, k, 0, 2).removeO()
-    full = sp.expand(L.characteristic_roots(1)["minus"] / L.omega_y**2)
+    full = sp.expand(L.characteristic_roots(order=1)["minus"] / L.omega_y**2)
     assert zero(first - full)
     assert zero(first - (k - 1))  # free of gamma
     naive = sp.series(-C_ / B_, k, 0, 2).removeO()
@@ -85,8 +85,8 @@ def test_ch7_portrait_level_is_the_derived_hamiltonian():
     """h(P, psi) = H(p, psi)/(2 g N^2) with P = p/N and mu = delta/(g N), both models."""
     Ps, mu = sp.symbols("P mu", positive=True)
     for model in D.MODELS:
-        g = D.coefficients(model)["coupling"]
-        H = D.hamiltonian_p_psi(model)
+        g = D.coefficients(model=model)["coupling"]
+        H = D.hamiltonian_p_psi(model=model)
         h_from_H = (H / (2 * g * D.N**2)).subs(D.p, Ps * D.N).subs(D.delta, mu * g * D.N)
         h_portrait = mu * Ps - Ps * (1 - Ps) * (1 - sp.cos(D.psi))
         assert zero(h_from_H - h_portrait), model

@@ -273,7 +273,7 @@ def test_a_sweep_keeps_its_results(one_point_fails):
     assert math.isnan(T[1]) and table.records["numerics"][1] is None
     assert "point 1 of the sweep (kappa=0.01, x0=0.05" in table.notes["numerics"][1]
     # the finished points agree with the slow flow (independent of the sweep)
-    assert np.allclose(T[[0, 2]], table.get("period", "slowflow")[[0, 2]], rtol=0.01)
+    assert np.allclose(T[[0, 2]], table.get("period", source="slowflow")[[0, 2]], rtol=0.01)
 
 
 def test_a_sweep_refused_at_validation_names_its_point():

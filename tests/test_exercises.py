@@ -378,8 +378,8 @@ def test_derivation_exercise_references_match_the_package_steps():
 
     # 3.4: the first-order slow root, and the naive mistake is the package's naive step
     r37, c37 = ref("3.4")
-    assert sp.simplify(kinds._plain(nm.slow_root(1), c37.names, "") - r37) == 0
-    naive = kinds._plain(nm.naive_slow_root(1), c37.names, "")
+    assert sp.simplify(kinds._plain(nm.slow_root(order=1), c37.names, "") - r37) == 0
+    naive = kinds._plain(nm.naive_slow_root(order=1), c37.names, "")
     assert sp.simplify(naive - c37._sym(c37.mistakes[0][0])) == 0
     # ... and the exact small root of gamma kappa L^2 + (1 + (1 + gamma) kappa) L + 1 = 0
     k, g = sp.symbols("kappa gamma", positive=True)

@@ -77,7 +77,7 @@ def test_characteristic_equation():
 
 def test_two_omegas_first_order_roots():
     """eq:two omegas: the exact roots, expanded to first order in kappa."""
-    r, p = L.characteristic_roots(1), L.paper_two_omegas()
+    r, p = L.characteristic_roots(order=1), L.paper_two_omegas()
     assert zero(r["minus"] - p["minus"])
     assert zero(r["plus"] - p["plus"])
     # the exact roots solve the printed quartic
@@ -144,7 +144,7 @@ _rhs_cache: dict = {}
 def _derived_rhs(name, rigid=False):
     key = (name, rigid)
     if key not in _rhs_cache:
-        _rhs_cache[key] = L.lambdify_rhs(name, rigid)
+        _rhs_cache[key] = L.lambdify_rhs(name, rigid=rigid)
     return _rhs_cache[key]
 
 
@@ -191,7 +191,7 @@ def test_rigid_variants_equal_lambdified_derivation(name, xv, yv, vx, vy, g):
 
 def _jacobi_integral(name, rigid=False):
     """E = sum q' dL/dq' - L of the derived Lagrangian, lambdified."""
-    Lg = L.model_lagrangian(name, rigid)
+    Lg = L.model_lagrangian(name, rigid=rigid)
     coords = (x, y) if (rigid or name in ("linear", "reduced")) else (x, y, X)
     E = sum(sp.diff(q, t) * sp.diff(Lg, sp.diff(q, t)) for q in coords) - Lg
     exprs, _ = L._symbolise([E], coords)

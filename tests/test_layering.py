@@ -13,7 +13,7 @@ PKG = Path(__file__).resolve().parents[1] / "pendulum"
 
 #: Layer of each top-level module or subpackage (see CONTRIBUTING.md).
 LAYERS = {
-    **dict.fromkeys(("records", "params", "models", "lagrangian", "labels", "paper"), 0),
+    **dict.fromkeys(("_checks", "records", "params", "models", "lagrangian", "labels", "paper"), 0),
     **dict.fromkeys(("progress", "errata", "tracker", "data", "video", "naff", "precomputed"), 0),
     "lab_result": 0,
     **dict.fromkeys(("simulation", "spectral"), 1),

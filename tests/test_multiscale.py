@@ -35,12 +35,12 @@ def zero(expr) -> bool:
 
 
 def first_order_zero(expr, small=(kappa,)) -> bool:
-    return zero(M.first_order_in(expr, small))
+    return zero(M.first_order_in(expr, small=small))
 
 
 def kappa_key(freq):
     """A derived frequency (in omega) at first order in kappa, like the printed ones."""
-    return M.first_order_in(M.to_kappa(freq), (kappa,))
+    return M.first_order_in(M.to_kappa(freq), small=(kappa,))
 
 
 def conj(expr, args=(T2,)):
@@ -59,7 +59,7 @@ def conj(expr, args=(T2,)):
 def test_derivative_expansion_and_x_expansion():
     """eq:derivitive expansion applied twice; eq:x expansion with m = 2."""
     f = sp.Function("f")(T0, T1, T2)
-    d2 = sp.expand(M.time_derivative(f, 2))
+    d2 = sp.expand(M.time_derivative(f, n=2))
     assert zero(d2.coeff(eps, 0) - sp.diff(f, T0, 2))
     assert zero(d2.coeff(eps, 1) - 2 * sp.diff(f, T0, T1))
     assert zero(d2.coeff(eps, 2) - (sp.diff(f, T1, 2) + 2 * sp.diff(f, T0, T2)))
@@ -291,7 +291,7 @@ def test_final_solution_eq_x_y_final():
     # the printed denominator 2b^2 - a^2 - 4 kappa is the first-order part of 2(1-k-(2sy-sx)^2)
     sig = {sx: 1 - a**2 / 4 - kappa / 2, sy: 1 - b**2 / 4}
     den = (2 * (c - (2 * sy - sx) ** 2)).subs(sig)
-    assert zero(M.first_order_in(den, (kappa, a, b)) - (2 * b**2 - a**2 - 4 * kappa))
+    assert zero(M.first_order_in(den, small=(kappa, a, b)) - (2 * b**2 - a**2 - 4 * kappa))
 
 
 def test_initial_phases_release_from_rest():
@@ -352,9 +352,9 @@ def test_derivation_covers_every_listed_equation():
 def test_formula_values_hand_computed():
     """kappa = 0.01, a = 0.03, b = 0.06, by hand."""
     k, av, bv = 0.01, 0.03, 0.06
-    assert M.sigma_x(k, av, bv) == pytest.approx(0.994775, abs=1e-15)  # 1 - .000225 - .005
-    assert M.sigma_x(k, av, bv, form="printed") == pytest.approx(0.994778375, abs=1e-15)
-    assert M.sigma_x(k, av, bv, form="exact-kappa") == pytest.approx(0.994765803655005, abs=1e-14)
+    assert M.sigma_x(k, av, b=bv) == pytest.approx(0.994775, abs=1e-15)  # 1 - .000225 - .005
+    assert M.sigma_x(k, av, b=bv, form="printed") == pytest.approx(0.994778375, abs=1e-15)
+    assert M.sigma_x(k, av, b=bv, form="exact-kappa") == pytest.approx(0.994765803655005, abs=1e-14)
     assert M.sigma_y(k, av, bv) == pytest.approx(0.9991, abs=1e-15)  # 1 - .0009
     assert M.delta_sigma(k, av, bv) == pytest.approx(0.004325, abs=1e-15)
     assert M.period(k, av, bv) == pytest.approx(4 * math.pi / 0.0173, rel=1e-13)
@@ -372,8 +372,8 @@ def test_formula_functions_match_the_derivation():
     rng = np.random.default_rng(1)
     for _ in range(40):
         k, av, bv = rng.uniform(0.005, 0.5), rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2)
-        assert M.sigma_x(k, av, bv, form="exact-kappa") == pytest.approx(sigx(k, abs(av)), 1e-13)
-        assert M.sigma_x(k, av, bv) == pytest.approx(sigx1(k, abs(av)), rel=1e-13)
+        assert M.sigma_x(k, av, b=bv, form="exact-kappa") == pytest.approx(sigx(k, abs(av)), 1e-13)
+        assert M.sigma_x(k, av, b=bv) == pytest.approx(sigx1(k, abs(av)), rel=1e-13)
         assert M.period(k, av, bv) == pytest.approx(abs(per(k, abs(av), abs(bv))), rel=1e-12)
         assert M.zeta_x(k, av, bv) == pytest.approx(zx(k, abs(av), abs(bv)), rel=1e-12)
         assert M.zeta_y(k, av, bv) == pytest.approx(zy(k, abs(av), abs(bv)), rel=1e-12)
@@ -381,7 +381,7 @@ def test_formula_functions_match_the_derivation():
 
 def test_formulas_vectorise():
     k = np.array([0.01, 0.05, 0.1])
-    got = M.sigma_x(k, 0.03, 0.06)
+    got = M.sigma_x(k, 0.03, b=0.06)
     assert isinstance(got, np.ndarray) and got.shape == (3,)
     assert got == pytest.approx(1 - 0.03**2 / 4 - k / 2)
     assert M.period(0.01, np.array([0.03, 0.04]), 0.06).shape == (2,)
@@ -589,7 +589,7 @@ def test_amplitudes_solve_eq_x0_y0():
         lambda k: M.amplitudes(k, 0.03, 0.06),
         lambda k: M.predict(k, 0.03, 0.06),
         lambda k: M.trajectory(k, 0.03, 0.06, [0.0, 1.0]),
-        lambda k: M.sigma_x(k, 0.03, 0.06),
+        lambda k: M.sigma_x(k, 0.03, b=0.06),
         lambda k: M.sigma_y(k, 0.03, 0.06),
         lambda k: M.period(k, 0.03, 0.06),
         lambda k: M.zeta_x(k, 0.03, 0.06),

@@ -113,7 +113,7 @@ def test_raw_complex_lines_agree_with_nafflib():
 def test_the_window_has_mean_one_and_its_order():
     for N in (16, 17, 1000, 1001):
         for p in (1, 2, 3):
-            w = naff_module.window(N, p)
+            w = naff_module.window(N, order=p)
             assert w.mean() == pytest.approx(1.0, rel=1e-12)
             assert np.allclose(w, nafflib.hann(np.arange(N), order=p), rtol=0, atol=1e-14)
 

@@ -253,7 +253,7 @@ def test_sweep_one_quantity():
     fig, ax = plots.sweep(table, "delta_sigma")
     marks, line = ax.get_lines()
     np.testing.assert_allclose(marks.get_ydata(), table.get("delta_sigma"))
-    np.testing.assert_allclose(line.get_ydata(), table.get("delta_sigma", "multiscale"))
+    np.testing.assert_allclose(line.get_ydata(), table.get("delta_sigma", source="multiscale"))
     assert marks.get_linestyle() == "None" and line.get_linestyle() == "-"
     _labelled(ax)
     assert [t.get_text() for t in _legend(ax).get_texts()] == [

@@ -35,14 +35,14 @@ def _numerical_period(kappa, x0, y0, periods=12):
 @pytest.mark.parametrize("model", d.MODELS)
 def test_order_two_truncated_at_order_one_is_the_first_order_slow_flow(model):
     """K1 to leading order is -1/2 of the first-order slow Hamiltonian (A = sqrt(2) abar)."""
-    assert d.first_order_identity(model) == 0
+    assert d.first_order_identity(model=model) == 0
 
 
 @pytest.mark.parametrize("model", d.MODELS)
 def test_hamiltonian_gives_the_models_equations_of_motion(model):
     """Hamilton's equations of the closed-form Legendre transform equal the model's rhs."""
     x, y, px, py = d._x, d._y, d._px, d._py
-    H = d.hamiltonian(model, exact=True)
+    H = d.hamiltonian(model=model, exact=True)
     kappa = 0.07
     state = {x: 0.13, y: -0.21, px: 0.05, py: 0.11}
     Hk = H.subs(d.kappa, kappa)
@@ -72,7 +72,7 @@ def test_hamiltonian_gives_the_models_equations_of_motion(model):
 
 
 def test_normal_form_has_only_resonant_monomials():
-    K = d.normal_form("reduced")
+    K = d.normal_form(model="reduced")
     for (k, l, m, n), _ in sp.Poly(K, d.a, d.abar, d.b, d.bbar).terms():
         assert k + m == l + n
     # The conserved action N commutes with K.

@@ -57,7 +57,7 @@ def test_sweep_kappa_matches_single_runs():
         for name in ("sigma_x", "sigma_y", "sigma_x_side", "delta_sigma", "zeta_x"):
             assert getattr(got, name) == pytest.approx(getattr(ref, name), rel=1e-9, abs=1e-12)
         pred = multiscale.predict(k, 0.03, 0.06)
-        assert table.get("period", "multiscale")[i] == pytest.approx(pred.period, rel=1e-12)
+        assert table.get("period", source="multiscale")[i] == pytest.approx(pred.period, rel=1e-12)
         # the record holds the requested number of measured periods (or the minimum length)
         assert table.t_max[i] >= min(10 * got.period * 0.98, studies.T_CAP) or table.t_max[
             i
@@ -76,9 +76,9 @@ def test_sweep_alpha_release_points_and_frame():
         assert col in df.columns
     np.testing.assert_allclose(df["delta_sigma_numerics"], table.get("delta_sigma"))
     rel = table.relative_error("delta_sigma", "multiscale")
-    expected = (table.get("delta_sigma", "multiscale") - table.get("delta_sigma")) / table.get(
-        "delta_sigma"
-    )
+    expected = (
+        table.get("delta_sigma", source="multiscale") - table.get("delta_sigma")
+    ) / table.get("delta_sigma")
     np.testing.assert_allclose(rel, expected)
 
 
@@ -116,8 +116,8 @@ def test_theory_without_answer_is_recorded_as_missing():
     table = studies.sweep([0.03, 0.08], 0.01, 0.02, theories=[picky], n_periods=4, t_cap=3000)
     assert table.records["picky"][0] is None
     assert "no root here" in table.notes["picky"][0]
-    assert np.isnan(table.get("delta_sigma", "picky")[0])
-    assert table.get("delta_sigma", "picky")[1] == 0.05
+    assert np.isnan(table.get("delta_sigma", source="picky")[0])
+    assert table.get("delta_sigma", source="picky")[1] == 0.05
 
 
 @simulates
@@ -129,8 +129,10 @@ def test_two_theory_callables_give_two_columns():
         [0.05], 0.03, 0.06, theories=(multiscale.predict, slowflow.predict), n_periods=4
     )
     assert table.sources == ("numerics", "multiscale", "slowflow")
-    assert table.get("period", "multiscale")[0] == multiscale.predict(0.05, 0.03, 0.06).period
-    assert table.get("period", "slowflow")[0] == slowflow.predict(0.05, 0.03, 0.06).period
+    assert (
+        table.get("period", source="multiscale")[0] == multiscale.predict(0.05, 0.03, 0.06).period
+    )
+    assert table.get("period", source="slowflow")[0] == slowflow.predict(0.05, 0.03, 0.06).period
 
 
 def test_two_theories_with_one_name_are_refused():
@@ -196,7 +198,7 @@ def test_table_get_rejects_unknown_names():
     with pytest.raises(ValueError, match="name"):
         table.get("frequency")
     with pytest.raises(ValueError, match="source"):
-        table.get("period", "slowflow")
+        table.get("period", source="slowflow")
 
 
 # --------------------------------------------------------------- snapshots

@@ -12,7 +12,7 @@ pytestmark = pytest.mark.simulates
 def test_planar_frequency_shift_matches_simulated_swings(model):
     amps = np.array([0.02, 0.04])
     measured = 1 - studies.planar_frequencies(amps, model=model)
-    assert np.allclose(measured, surfaces.planar_frequency_shift(amps, model), rtol=0.01)
+    assert np.allclose(measured, surfaces.planar_frequency_shift(amps, model=model), rtol=0.01)
 
 
 @pytest.mark.scipy_slow  # 50000 time units per ellipse: over a minute each on scipy
@@ -20,15 +20,15 @@ def test_planar_frequency_shift_matches_simulated_swings(model):
 def test_precession_rate_matches_simulated_ellipses(model):
     a = np.array([0.05])
     measured = studies.precession_rates(a, a / 2, model=model)
-    assert np.allclose(measured, surfaces.precession_rate(a, a / 2, model), rtol=0.01)
+    assert np.allclose(measured, surfaces.precession_rate(a, a / 2, model=model), rtol=0.01)
 
 
 def test_the_sphere_shifts_four_times_less():
-    assert surfaces.planar_frequency_shift(0.1, "reduced") == pytest.approx(
-        4 * surfaces.planar_frequency_shift(0.1, "exact")
+    assert surfaces.planar_frequency_shift(0.1, model="reduced") == pytest.approx(
+        4 * surfaces.planar_frequency_shift(0.1, model="exact")
     )
 
 
 def test_unknown_model_is_refused():
     with pytest.raises(ValueError, match="model"):
-        surfaces.planar_frequency_shift(0.1, "rod")
+        surfaces.planar_frequency_shift(0.1, model="rod")

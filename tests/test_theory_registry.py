@@ -162,3 +162,41 @@ def test_the_facade_lists_every_public_name_of_the_theory_modules():
     assert public <= set(multiscale.__all__), sorted(public - set(multiscale.__all__))
     for name in multiscale.__all__:
         assert getattr(multiscale, name) is not None, name
+
+
+@pytest.mark.parametrize("model", ["reduced", "sphere"])
+def test_order_two_is_a_registry_entry(model):
+    """``slowflow.predict(order=2)`` answers through the registry too, under its own name."""
+    from pendulum import slowflow
+    from pendulum.theory.slowflow import order2
+
+    name = "slowflow-order2" if model == "reduced" else "slowflow-order2-sphere"
+    th = theory.get(name)
+    assert th.label == labels.SOURCE_LABELS[name]
+    assert name not in theory.names()  # no motion of its own: not listed
+    m = th.predict(0.01, 0.03, 0.06)
+    direct = slowflow.predict(0.01, 0.03, 0.06, model=model, order=2)
+    assert m.source == name and direct.source != name
+    assert m.period == direct.period == order2.period(0.01, 0.03, 0.06, model=model)
+    assert m.meta["order"] == 2
+    assert th.validity(0.01, 0.03, 0.06) is None
+    assert "invalid input" in th.validity(1.5, 0.03, 0.06)
+    with pytest.raises(ValueError, match="no motion of its own"):
+        th.trajectory(0.01, 0.03, 0.06, [0.0, 1.0])
+
+
+def test_the_faces_are_the_theory_packages():
+    """pendulum.multiscale / pendulum.slowflow hand out the packages' own objects."""
+    import pendulum.multiscale as ms
+    import pendulum.slowflow as sf
+    from pendulum.theory import multiscale, slowflow
+    from pendulum.theory.multiscale import formulas
+    from pendulum.theory.slowflow import first_order
+
+    assert sf.__all__ == slowflow.__all__ == first_order.__all__
+    for name in sf.__all__:
+        assert getattr(sf, name) is getattr(slowflow, name), name
+    for name in formulas.__all__:
+        assert getattr(ms, name) is getattr(multiscale, name) is getattr(formulas, name), name
+    assert ms.final_solution is multiscale.final_solution
+    assert set(ms.__all__) == set(multiscale.__all__)

@@ -25,7 +25,7 @@ from pendulum.theory.slowflow import derivation as D
 # ------------------------------------------------------------------ derivation
 @pytest.mark.parametrize("model", D.MODELS)
 def test_the_numeric_coefficients_are_the_derived_ones(model):
-    c = D.coefficients(model)
+    c = D.coefficients(model=model)
     table = slowflow.COEFFICIENTS[model]
     assert c["detuning"] == D._lag.kappa / 2
     assert float(c["self"]) == table.self_phase
@@ -38,7 +38,7 @@ def test_the_numeric_coefficients_are_the_derived_ones(model):
 def test_the_paraboloid_slow_flow_is_the_one_the_course_states():
     """Averaging the reduced model gives dA/dt = -(i/4)(2 kappa A + |A|^2 A + Abar B^2)."""
     k = D._lag.kappa
-    eq = D.averaged_equations("reduced")
+    eq = D.averaged_equations(model="reduced")
     A, Ab, B, Bb = D.A, D.Abar, D.B, D.Bbar
     assert sp.expand(eq["A"] + sp.I / 4 * (2 * k * A + A**2 * Ab + Ab * B**2)) == 0
     assert sp.expand(eq["B"] + sp.I / 4 * (B**2 * Bb + Bb * A**2)) == 0
@@ -52,16 +52,18 @@ def test_the_sphere_averaging_by_hand():
     """
     A, Ab, B, Bb = D.A, D.Abar, D.B, D.Bbar
     extra = sp.I / 16 * (3 * A**2 * Ab + 2 * A * B * Bb + Ab * B**2)
-    diff = sp.expand(D.averaged_equations("sphere")["A"] - D.averaged_equations("reduced")["A"])
+    diff = sp.expand(
+        D.averaged_equations(model="sphere")["A"] - D.averaged_equations(model="reduced")["A"]
+    )
     assert sp.expand(diff - extra) == 0
 
 
 def test_sphere_reduced_hamiltonian_is_three_quarters_of_the_paraboloids():
     """K_sphere(delta) = (3/4) K_paraboloid(4 delta/3) in (p, q, psi): the claim holds here."""
-    Ks = D.reduced_hamiltonian("sphere")
-    Kp = D.reduced_hamiltonian("reduced")
+    Ks = D.reduced_hamiltonian(model="sphere")
+    Kp = D.reduced_hamiltonian(model="reduced")
     assert sp.simplify(Ks - sp.Rational(3, 4) * Kp.subs(D.delta, 4 * D.delta / 3)) == 0
-    c_s, c_p = D.coefficients("sphere"), D.coefficients("reduced")
+    c_s, c_p = D.coefficients(model="sphere"), D.coefficients(model="reduced")
     assert c_s["coupling"] / c_p["coupling"] == sp.Rational(3, 4)
 
 
@@ -74,8 +76,8 @@ def test_the_full_slow_hamiltonians_differ_by_a_function_of_N_only():
         D.B: sp.sqrt(q) * sp.exp(sp.I * psi / 2),
         D.Bbar: sp.sqrt(q) * sp.exp(-sp.I * psi / 2),
     }
-    Ks = D.slow_hamiltonian("sphere").subs(rule)
-    Kp = D.slow_hamiltonian("reduced").subs(rule).subs(D.delta, 4 * D.delta / 3)
+    Ks = D.slow_hamiltonian(model="sphere").subs(rule)
+    Kp = D.slow_hamiltonian(model="reduced").subs(rule).subs(D.delta, 4 * D.delta / 3)
     diff = sp.simplify(sp.expand(Ks - sp.Rational(3, 4) * Kp).rewrite(sp.cos))
     assert sp.simplify(diff + (p + q) ** 2 / 16) == 0
 

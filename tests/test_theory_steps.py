@@ -32,7 +32,7 @@ def test_characteristic_quadratic_is_the_printed_one():
 
 
 def test_naive_root_depends_on_gamma_and_the_next_term_cancels_it():
-    full = sp.expand(L.characteristic_roots(1)["minus"] / L.omega_y**2)
+    full = sp.expand(L.characteristic_roots(order=1)["minus"] / L.omega_y**2)
     naive, corr = NM.naive_slow_root(), NM.slow_root_correction()
     assert zero(naive - full - L.gamma * L.kappa)  # the naive root is off by gamma kappa
     assert zero(corr + L.gamma * L.kappa)
@@ -41,9 +41,11 @@ def test_naive_root_depends_on_gamma_and_the_next_term_cancels_it():
 
 
 def test_slow_root_series_to_second_order():
-    full = sp.expand(L.characteristic_roots(2)["minus"] / L.omega_y**2)
-    assert zero(NM.slow_root(2) - full)
-    assert zero(NM.slow_root(1) - sp.expand(L.characteristic_roots(1)["minus"] / L.omega_y**2))
+    full = sp.expand(L.characteristic_roots(order=2)["minus"] / L.omega_y**2)
+    assert zero(NM.slow_root(order=2) - full)
+    assert zero(
+        NM.slow_root(order=1) - sp.expand(L.characteristic_roots(order=1)["minus"] / L.omega_y**2)
+    )
 
 
 # ---------------------------------------- chapter 5: secular terms, poles
@@ -93,31 +95,31 @@ def test_depth_pole_on_the_papers_line():
 # ---------------------------------------------- chapter 7: the slow flow
 @pytest.mark.parametrize("model", D.MODELS)
 def test_conserved_quantities(model):
-    for name, value in D.conserved_quantities(model).items():
-        assert D.time_derivative(value, model) == 0, name
+    for name, value in D.conserved_quantities(model=model).items():
+        assert D.time_derivative(value, model=model) == 0, name
 
 
 @pytest.mark.parametrize("model", D.MODELS)
 def test_polar_equations_are_hamiltons_equations_of_H_p_psi(model):
-    pe = D.polar_equations(model)
-    H = D.hamiltonian_p_psi(model)
+    pe = D.polar_equations(model=model)
+    H = D.hamiltonian_p_psi(model=model)
     on_N = {D.q: D.N - D.p}
     assert zero(pe["dp"].subs(on_N) + sp.diff(H, D.psi))
     assert zero(pe["dpsi"].subs(on_N) - sp.diff(H, D.p))
     assert zero(pe["dp"] + pe["dq"])  # N = p + q is conserved
     # H is 2K of the whole slow Hamiltonian, less a constant.
-    assert zero(H - 2 * D.reduced_hamiltonian(model).subs(on_N))
+    assert zero(H - 2 * D.reduced_hamiltonian(model=model).subs(on_N))
 
 
 @pytest.mark.parametrize("model", D.MODELS)
 def test_p_velocity_squared_is_the_cubic(model):
-    g = D.coefficients(model)["coupling"]
+    g = D.coefficients(model=model)["coupling"]
     k = D.delta / (2 * g)
     expected = -8 * g * D.delta * (D.p - D.p0) * (D.p**2 - (D.N - k) * D.p - k * D.p0)
-    assert zero(D.p_velocity_squared(model) - expected)
+    assert zero(D.p_velocity_squared(model=model) - expected)
     # the same from Hamilton's equations: (dp/dt)^2 with cos psi from H = 2 delta p0
-    pe = D.polar_equations(model)
-    H = D.hamiltonian_p_psi(model)
+    pe = D.polar_equations(model=model)
+    H = D.hamiltonian_p_psi(model=model)
     c = sp.Symbol("c")
     cos_level = sp.solve(sp.Eq(H.subs(sp.cos(D.psi), c), 2 * D.delta * D.p0), c)[0]
     dp2 = (pe["dp"].subs(D.q, D.N - D.p) ** 2).subs(sp.sin(D.psi) ** 2, 1 - c**2)
@@ -126,10 +128,10 @@ def test_p_velocity_squared_is_the_cubic(model):
 
 @pytest.mark.parametrize("model", D.MODELS)
 def test_period_integrand_and_elliptic_period(model):
-    g = D.coefficients(model)["coupling"]
+    g = D.coefficients(model=model)["coupling"]
     m = (D.p1 - D.p0) / (D.p1 - D.p2)
     expected = 4 / (8 * g * D.delta * (D.p1 - D.p2) * (1 - m * sp.sin(D.phi) ** 2))
-    assert zero(D.period_integrand(model) - expected)
+    assert zero(D.period_integrand(model=model) - expected)
     # The closed form, evaluated by SymPy/mpmath, is the package's period.
     kappa, x0, y0 = 0.01, 0.04, 0.08
     delta = slowflow.detuning(kappa)
@@ -137,5 +139,5 @@ def test_period_integrand_and_elliptic_period(model):
     N = x0**2 + y0**2
     disc = math.sqrt((N - k) ** 2 + 4 * k * x0**2)
     r1, r2 = ((N - k) + disc) / 2, ((N - k) - disc) / 2
-    T = D.elliptic_period(model).subs({D.delta: delta, D.p0: x0**2, D.p1: r1, D.p2: r2})
+    T = D.elliptic_period(model=model).subs({D.delta: delta, D.p0: x0**2, D.p1: r1, D.p2: r2})
     assert float(T) == pytest.approx(slowflow.period(kappa, x0, y0, model=model), rel=1e-12)

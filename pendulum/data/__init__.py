@@ -31,13 +31,13 @@ def names() -> tuple[str, ...]:
     )
 
 
-def path(name: str = SYNTHETIC_TRACKER) -> Path:
+def path(name: str) -> Path:
     """The path of the shipped data file ``name`` on this machine.
 
     Parameters
     ----------
     name : str
-        One of :func:`names`, e.g. ``"synthetic_tracker.txt"`` (the default).
+        One of :func:`names`, e.g. ``"synthetic_tracker.txt"`` (:data:`SYNTHETIC_TRACKER`).
 
     Raises
     ------
@@ -54,6 +54,6 @@ def path(name: str = SYNTHETIC_TRACKER) -> Path:
     return Path(str(found))
 
 
-def read_text(name: str = SYNTHETIC_TRACKER) -> str:
+def read_text(name: str) -> str:
     """The text of the shipped data file ``name`` (UTF-8)."""
     return path(name).read_text(encoding="utf-8")

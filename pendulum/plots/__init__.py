@@ -859,7 +859,7 @@ def sweep(
     curves = curves or {}
     x = table.values
     if "numerics" in sources:
-        y = table.get(quantity, "numerics")
+        y = table.get(quantity, source="numerics")
         if absolute:
             y = np.abs(y)
         ax.plot(
@@ -879,7 +879,7 @@ def sweep(
                 dtype=float,
             )
         else:
-            xs, y = x, table.get(quantity, src)
+            xs, y = x, table.get(quantity, source=src)
         if absolute:
             y = np.abs(y)
         ax.plot(

@@ -29,7 +29,7 @@ __all__ = [
 ]
 
 
-def analytical_path(kappa: float, x0: float, y0: float, t, theory: str = "multiscale"):
+def analytical_path(kappa: float, x0: float, y0: float, t, *, theory: str = "multiscale"):
     """The analytic ``x(t), y(t)`` of a theory for a release from rest.
 
     Parameters
@@ -77,8 +77,8 @@ def theory_comparison(
     kappa: float,
     x0: float,
     y0: float,
-    theory: str = "multiscale",
     *,
+    theory: str = "multiscale",
     t_max: float = 8000.0,
     n_shown: float = 2.0,
     samples: int = 20_000,

@@ -247,7 +247,7 @@ def axis_orientation(traj: Trajectory, times) -> tuple[np.ndarray, np.ndarray]:
 ENVELOPE_MIN_ELLIPTICITY = 0.02
 
 
-def envelope(traj: Trajectory, n: int = 800) -> np.ndarray:
+def envelope(traj: Trajectory, *, n: int = 800) -> np.ndarray:
     """Points of the envelope of the pattern, shape ``(2, K)``.
 
     The envelope is the locus of the points of tangency of the short-term

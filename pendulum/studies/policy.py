@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 
-from ..params import check_finite
+from .._checks import check_finite
 
 __all__ = ["T_MIN", "T_CAP", "reference_period", "record_length"]
 
@@ -42,6 +42,7 @@ def reference_period(period: float | None, kappa: float) -> float | None:
 def record_length(
     period: float | None,
     kappa: float,
+    *,
     n_periods: float = 10,
     t_min: float = T_MIN,
     t_cap: float = T_CAP,

@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import precomputed
-from ..params import check_finite, plain
+from .._checks import check_finite, plain
 from ..records import MODULATION_FIELDS, Modulation, Trajectory
 from ..simulation import FailedRun, IntegrationError, default_backend, simulate, simulate_many
 from ..spectral import ModulationWarning, modulation
@@ -149,7 +149,7 @@ class SweepTable:
         """``"numerics"`` first, then the theories."""
         return tuple(self.records)
 
-    def get(self, name: str, source: str = "numerics") -> np.ndarray:
+    def get(self, name: str, *, source: str = "numerics") -> np.ndarray:
         """One field of :class:`~pendulum.records.Modulation` as an array.
 
         Missing values (no record, or a ``None`` field) are NaN.
@@ -160,10 +160,10 @@ class SweepTable:
             raise ValueError(f"source must be one of {self.sources}; got {source!r}")
         return np.array([_value(m, name) for m in self.records[source]])
 
-    def relative_error(self, name: str, source: str, reference: str = "numerics"):
+    def relative_error(self, name: str, source: str, *, reference: str = "numerics"):
         """``(source − reference) / |reference|`` for one field, per point."""
-        ref = self.get(name, reference)
-        return (self.get(name, source) - ref) / np.abs(ref)
+        ref = self.get(name, source=reference)
+        return (self.get(name, source=source) - ref) / np.abs(ref)
 
     def frame(self):
         """A :class:`pandas.DataFrame`: one row per point, ``field_source`` columns."""
@@ -178,7 +178,7 @@ class SweepTable:
         }
         for name in MODULATION_FIELDS:
             for src in self.sources:
-                cols[f"{name}_{src}"] = self.get(name, src)
+                cols[f"{name}_{src}"] = self.get(name, source=src)
         return pd.DataFrame(cols)
 
 
@@ -316,7 +316,10 @@ def _numerics(
             break
         idx = np.array(short)
         t_new = np.array(
-            [record_length(num[i].period, kap[i], n_periods, t_min, t_cap) for i in idx]
+            [
+                record_length(num[i].period, kap[i], n_periods=n_periods, t_min=t_min, t_cap=t_cap)
+                for i in idx
+            ]
         )
         redo, redo_failed = _simulate_and_measure(
             kap[idx], a[idx], b[idx], t_new, model, backend, workers, progress, keep, idx
@@ -477,7 +480,9 @@ def sweep(
 
     t_need = np.array(
         [
-            record_length(predicted_period(i), kap[i], n_periods, t_min, t_cap)
+            record_length(
+                predicted_period(i), kap[i], n_periods=n_periods, t_min=t_min, t_cap=t_cap
+            )
             for i in range(len(kap))
         ]
     )
@@ -539,7 +544,7 @@ def sweep_kappa(kappa_values, x0: float, y0: float, **kwargs) -> SweepTable:
     return sweep(k, x0, y0, parameter="kappa", values=k, **kwargs)
 
 
-def sweep_alpha(alpha_values, kappa: float, ratio: float = 2.0, **kwargs) -> SweepTable:
+def sweep_alpha(alpha_values, kappa: float, *, ratio: float = 2.0, **kwargs) -> SweepTable:
     """:func:`sweep` over the release amplitude: ``x0 = α``, ``y0 = ratio·α``.
 
     The paper's ``fig:zetax_alpha`` ... ``fig:deltasigma_alpha`` use

@@ -54,7 +54,7 @@ def _first_order(expr, order=1):
     return sp.expand(sp.series(expr, _lag.kappa, 0, order + 1).removeO())
 
 
-def naive_slow_root(order: int = 1) -> sp.Expr:
+def naive_slow_root(*, order: int = 1) -> sp.Expr:
     """Step 1: drop ``A Lambda**2``: ``Lambda = -C/B``, expanded to ``kappa**order``.
 
     ``-1 + (1 + gamma) kappa`` at first order: a slow frequency that depends on gamma.
@@ -63,7 +63,7 @@ def naive_slow_root(order: int = 1) -> sp.Expr:
     return _first_order(-q["C"] / q["B"], order)
 
 
-def slow_root_correction(order: int = 1) -> sp.Expr:
+def slow_root_correction(*, order: int = 1) -> sp.Expr:
     """Step 2: the next term of the small root, ``-A C**2/B**3``, to ``kappa**order``.
 
     ``-gamma kappa`` at first order: it cancels the gamma of :func:`naive_slow_root`.
@@ -72,7 +72,7 @@ def slow_root_correction(order: int = 1) -> sp.Expr:
     return _first_order(-q["A"] * q["C"] ** 2 / q["B"] ** 3, order)
 
 
-def slow_root(order: int = 1) -> sp.Expr:
+def slow_root(*, order: int = 1) -> sp.Expr:
     """Step 3: the small root as the series ``-C/B - A C^2/B^3 - 2 A^2 C^3/B^5 - ...``.
 
     Every term of order ``A**j`` is ``O(kappa**j)``, so ``order + 1`` terms give

@@ -62,7 +62,7 @@ def _out(v):
     return float(v) if np.ndim(v) == 0 else v
 
 
-def sigma_x(kappa, a, b=None, *, form: str = "first-order"):
+def sigma_x(kappa, a, *, b=None, form: str = "first-order"):
     """Main frequency of ``x``: ``sigma_x``, defined after ``eq:full x3``.
 
     Parameters
@@ -114,7 +114,7 @@ def sigma_y(kappa, a, b, *, form: str = "first-order"):
 def delta_sigma(kappa, a, b, *, form: str = "first-order"):
     """``Delta sigma = sigma_y - sigma_x`` (signed); first order: ``(a**2 - b**2 + 2 kappa)/4``."""
     sy = np.asarray(sigma_y(kappa, a, b, form=form))
-    return _out(sy - np.asarray(sigma_x(kappa, a, b, form=form)))
+    return _out(sy - np.asarray(sigma_x(kappa, a, b=b, form=form)))
 
 
 def period(kappa, a, b, *, form: str = "first-order"):
@@ -188,7 +188,7 @@ def _lines(kappa, x0, y0, form):
     _check_form(form)
     a_, b_ = amplitudes(kappa, x0, y0)
     kappa = check_kappa(kappa, whole_range=True)
-    sx, sy = sigma_x(kappa, a_, b_, form=form), sigma_y(kappa, a_, b_, form=form)
+    sx, sy = sigma_x(kappa, a_, b=b_, form=form), sigma_y(kappa, a_, b_, form=form)
     cx = (1 - kappa) * a_ * b_**2 / (2 * b_**2 - a_**2 - 4 * kappa)
     cy = (1 - kappa) * a_**2 * b_ / (2 * a_**2 - b_**2 + 4 * kappa)
     return a_, b_, sx, sy, cx, cy
@@ -318,7 +318,7 @@ def predict_from_amplitudes(
     if a == 0 and b == 0:
         raise ValueError("a and b are both zero: the bob is at rest, nothing to predict")
     if a == 0 or b == 0:
-        sx = None if a == 0 else sigma_x(kappa, a, b, form=form)
+        sx = None if a == 0 else sigma_x(kappa, a, b=b, form=form)
         sy = None if b == 0 else sigma_y(kappa, a, b, form=form)
         return Modulation(
             sigma_x=sx,
@@ -332,7 +332,7 @@ def predict_from_amplitudes(
             source="multiscale",
             meta=info,
         )
-    sx, sy = sigma_x(kappa, a, b, form=form), sigma_y(kappa, a, b, form=form)
+    sx, sy = sigma_x(kappa, a, b=b, form=form), sigma_y(kappa, a, b, form=form)
     ds = sy - sx
     return Modulation(
         sigma_x=sx,

@@ -113,7 +113,7 @@ def to_kappa(expr):
     return sp.expand(sp.sympify(expr).subs(OMEGA_TO_KAPPA))
 
 
-def first_order_in(expr, small=(kappa,), order: int = 1):
+def first_order_in(expr, *, small=(kappa,), order: int = 1):
     """Truncate ``expr`` at first order in the ``small`` quantities.
 
     Each symbol in ``small`` is scaled by a bookkeeping parameter ``delta``
@@ -129,14 +129,14 @@ def first_order_in(expr, small=(kappa,), order: int = 1):
     return sp.expand(series.subs(delta, 1))
 
 
-def time_derivative(f, n: int = 1):
+def time_derivative(f, *, n: int = 1):
     """``d/dt = D_0 + eps D_1 + eps**2 D_2`` applied ``n`` times (``eq:derivitive expansion``)."""
     for _ in range(n):
         f = sp.diff(f, T0) + eps * sp.diff(f, T1) + eps**2 * sp.diff(f, T2)
     return f
 
 
-def expansion(var: str = "x"):
+def expansion(var: str):
     """``eq:x expansion`` with ``m = 2``: ``eps x_1 + eps**2 x_2 + eps**3 x_3``."""
     fs = x_n if var == "x" else y_n
     return sum(eps ** (n + 1) * fs[n](*SLOW_TIMES) for n in range(3))
@@ -185,10 +185,10 @@ def order_equations() -> dict[int, dict[str, sp.Eq]]:
     lx, ly, tt = _lag.x, _lag.y, _lag.t
     X_, Y_ = expansion("x"), expansion("y")
     rule = {
-        sp.diff(lx, tt, 2): time_derivative(X_, 2),
+        sp.diff(lx, tt, 2): time_derivative(X_, n=2),
         sp.diff(lx, tt): time_derivative(X_),
         lx: X_,
-        sp.diff(ly, tt, 2): time_derivative(Y_, 2),
+        sp.diff(ly, tt, 2): time_derivative(Y_, n=2),
         sp.diff(ly, tt): time_derivative(Y_),
         ly: Y_,
     }
@@ -208,7 +208,7 @@ def order_equations() -> dict[int, dict[str, sp.Eq]]:
     return out
 
 
-def harmonics(expr, var=T0) -> dict[sp.Expr, sp.Expr]:
+def harmonics(expr, *, var=T0) -> dict[sp.Expr, sp.Expr]:
     """Split ``expr`` into ``sum_k c_k exp(i Omega_k var)``.
 
     Returns ``{Omega_k: c_k}``. Phases independent of ``var`` stay in the
@@ -237,7 +237,7 @@ def _positive(freq) -> bool:
     return bool(val > 0)
 
 
-def first_order_solution(slow=(T1, T2)) -> dict[str, sp.Expr]:
+def first_order_solution(*, slow=(T1, T2)) -> dict[str, sp.Expr]:
     """``eq:1 order solution`` with the exact frequency ``omega = sqrt(1-kappa)``.
 
     ``x_1 = A e^{i omega T0} + cc``, ``y_1 = B e^{i T0} + cc``; ``A`` and
@@ -286,7 +286,7 @@ def second_order_secular() -> dict[str, sp.Expr]:
 
 
 @_cached
-def third_order_forcing(var: str = "x", positive_only: bool = True) -> dict[sp.Expr, sp.Expr]:
+def third_order_forcing(var: str, *, positive_only: bool = True) -> dict[sp.Expr, sp.Expr]:
     """Harmonics of the ``eps**3`` right-hand side (``eq:to solve x3`` for ``x``).
 
     Substitutes ``x_1, y_1`` with amplitudes depending on ``T_2`` only
@@ -307,7 +307,7 @@ def third_order_forcing(var: str = "x", positive_only: bool = True) -> dict[sp.E
 
 
 @_cached
-def secular_condition(var: str = "x") -> sp.Eq:
+def secular_condition(var: str) -> sp.Eq:
     """``eq:solve A`` (``x``) or its ``y`` analogue: the resonant coefficient, halved, ``= 0``.
 
     ``-i omega D_2 A + omega**4 A**2 Abar = 0`` and
@@ -318,7 +318,7 @@ def secular_condition(var: str = "x") -> sp.Eq:
 
 
 @_cached
-def polar_solution(var: str = "x") -> dict[str, sp.Expr]:
+def polar_solution(var: str) -> dict[str, sp.Expr]:
     """Polar form ``A = a e^{i theta}/2`` of the secular condition, separated and solved.
 
     Substitutes ``A = a(T2) e^{i theta(T2)}/2``, ``Abar = a e^{-i theta}/2``
@@ -369,8 +369,8 @@ def slow_frequencies() -> dict[str, sp.Expr]:
         "sigma_x": sx,
         "sigma_y": sy,
         "sigma_x_kappa": to_kappa(sx),
-        "sigma_x_first_order": first_order_in(sxk, (kappa, a)),
-        "sigma_y_first_order": first_order_in(sy.subs(b0, b / eps), (b,)),
+        "sigma_x_first_order": first_order_in(sxk, small=(kappa, a)),
+        "sigma_y_first_order": first_order_in(sy.subs(b0, b / eps), small=(b,)),
     }
 
 
@@ -390,7 +390,7 @@ def _slow_amplitudes():
 
 
 @_cached
-def particular_solution(var: str = "x") -> dict[sp.Expr, sp.Expr]:
+def particular_solution(var: str) -> dict[sp.Expr, sp.Expr]:
     """``eq:full x3`` (and the ``y_3`` analogue): the response to the non-secular forcing.
 
     Each harmonic ``C e^{i Omega_0 T0}`` of :func:`third_order_forcing`
@@ -415,12 +415,12 @@ def particular_solution(var: str = "x") -> dict[sp.Expr, sp.Expr]:
         total += coeff * sp.exp(sp.I * freq * T0)
     total = sp.expand(sp.powsimp(sp.expand(total.subs(_slow_amplitudes()).subs(T0, t))))
     out = {}
-    for freq, coeff in harmonics(total, t).items():
+    for freq, coeff in harmonics(total, var=t).items():
         out[freq] = sp.powsimp(sp.factor(to_kappa(coeff))) / to_kappa(stiff - freq**2)
     return out
 
 
-def denominator_sizes(var: str = "x") -> dict[sp.Expr, sp.Expr]:
+def denominator_sizes(var: str) -> dict[sp.Expr, sp.Expr]:
     """Denominators of :func:`particular_solution` at zero amplitude and ``kappa = 0``.
 
     ``sigma_x = sigma_y = 1`` there. Two are ``-8``; the one at
@@ -438,7 +438,7 @@ def _side_frequency(var: str):
     return 2 * sigma_y_sym - sigma_x_sym if var == "x" else 2 * sigma_x_sym - sigma_y_sym
 
 
-def short_particular_solution(var: str = "x") -> dict[sp.Expr, sp.Expr]:
+def short_particular_solution(var: str) -> dict[sp.Expr, sp.Expr]:
     """``eq:short x3``: the term of :func:`particular_solution` with the small denominator."""
     f = _side_frequency(var)
     return {f: particular_solution(var)[f]}
@@ -478,13 +478,13 @@ def _final_parts(var: str, linearised: bool):
             sigma_x_sym: sf["sigma_x_kappa"].subs(a0, a / eps),
             sigma_y_sym: sf["sigma_y"].subs(b0, b / eps),
         }
-        den = first_order_in(den.subs(sigmas), (kappa, a, b))
+        den = first_order_in(den.subs(sigmas), small=(kappa, a, b))
         side_amp = num / sp.factor(den)
     return main_amp, main_freq, side_amp, side_freq
 
 
 @_cached
-def final_solution(linearised: bool = True) -> dict[str, sp.Expr]:
+def final_solution(*, linearised: bool = True) -> dict[str, sp.Expr]:
     """``eq:x & y final``: ``eps x_1 + eps**3 x_3`` with the short ``x_3``.
 
     The amplitudes are ``a = eps a0``, ``b = eps b0`` and the phases
@@ -535,7 +535,7 @@ def modulation_period() -> dict[str, sp.Expr]:
     """
     sf = slow_frequencies()
     ds = sp.expand((sf["sigma_y"] - sf["sigma_x_kappa"]).subs({a0: a / eps, b0: b / eps}))
-    ds1 = first_order_in(ds, (kappa, a, b))
+    ds1 = first_order_in(ds, small=(kappa, a, b))
     return {"delta_sigma": ds, "delta_sigma_first_order": ds1, "T": 2 * sp.pi / (2 * ds1)}
 
 
@@ -698,7 +698,7 @@ def derivation() -> list[Step]:
 
 
 # ============================================ small steps the chapters show
-def secular_terms(var: str = "x") -> sp.Expr:
+def secular_terms(var: str) -> sp.Expr:
     """The secular part of the ``eps**3`` forcing: the coefficient of ``e^{i omega T0}``.
 
     For ``x`` the resonant harmonic is ``e^{i omega T0}`` (``e^{i T0}`` for
@@ -710,7 +710,7 @@ def secular_terms(var: str = "x") -> sp.Expr:
 
 
 @_cached
-def secular_contributions(var: str = "x") -> dict[sp.Expr, sp.Expr]:
+def secular_contributions(var: str) -> dict[sp.Expr, sp.Expr]:
     """What each term of the ``eps**3`` right-hand side gives to :func:`secular_terms`.
 
     Returns ``{term: its coefficient of the resonant harmonic}`` (terms with
@@ -734,7 +734,7 @@ def secular_contributions(var: str = "x") -> dict[sp.Expr, sp.Expr]:
     return out
 
 
-def cross_phase_coefficient(var: str = "x") -> sp.Expr:
+def cross_phase_coefficient(var: str) -> sp.Expr:
     """The coefficient of ``A B Bbar`` (``B A Abar`` for ``y``) in :func:`secular_terms`: zero.
 
     A non-zero value would put ``b**2`` into ``sigma_x``; it cancels between
@@ -745,7 +745,7 @@ def cross_phase_coefficient(var: str = "x") -> sp.Expr:
     return sp.expand(expr).coeff(own(T2)).coeff(other(T2)).coeff(other_bar(T2)).subs(own_bar(T2), 0)
 
 
-def side_line_denominator(var: str = "x") -> dict[str, sp.Expr]:
+def side_line_denominator(var: str) -> dict[str, sp.Expr]:
     """The near-resonant denominator of the side line, exact and at first order.
 
     The side-line term of ``x_3`` is forced at ``2 sigma_y - sigma_x``, close
@@ -769,10 +769,10 @@ def side_line_denominator(var: str = "x") -> dict[str, sp.Expr]:
         sigma_x_sym: sf["sigma_x_kappa"].subs(a0, a / eps),
         sigma_y_sym: sf["sigma_y"].subs(b0, b / eps),
     }
-    return {"exact": exact, "first_order": first_order_in(exact.subs(sigmas), (kappa, a, b))}
+    return {"exact": exact, "first_order": first_order_in(exact.subs(sigmas), small=(kappa, a, b))}
 
 
-def depth_pole(ratio=2):
+def depth_pole(ratio):
     """The amplitude ``a`` where ``zeta_x`` has its pole on the line ``b = ratio * a``.
 
     ``2 b**2 - a**2 - 4 kappa = 0`` with ``b = ratio a`` gives

@@ -95,7 +95,7 @@ def _check(model):
         raise ValueError(f"model must be one of {', '.join(map(repr, MODELS))}; got {model!r}")
 
 
-def model_lagrangian(model: str = "reduced") -> sp.Expr:
+def model_lagrangian(*, model: str = "reduced") -> sp.Expr:
     """The model's whole Lagrangian (dimensionless): :func:`pendulum.lagrangian.model_lagrangian`.
 
     ``reduced``: ``x'^2/(2(1-kappa)) + y'^2/2 + (x x' + y y')^2/2 - (x^2 + y^2)/2``
@@ -130,13 +130,13 @@ def _scaled(expr, order):
 
 
 @_cached
-def quartic_lagrangian(model: str = "reduced") -> sp.Expr:
+def quartic_lagrangian(*, model: str = "reduced") -> sp.Expr:
     """Step 1: :func:`model_lagrangian` to quartic order in the amplitude."""
-    return _scaled(model_lagrangian(model), 4)
+    return _scaled(model_lagrangian(model=model), 4)
 
 
 @_cached
-def cubic_forcing(model: str = "reduced") -> dict[str, sp.Expr]:
+def cubic_forcing(*, model: str = "reduced") -> dict[str, sp.Expr]:
     """Step 2: ``F_x = x'' + x`` and ``F_y = y'' + y`` on solutions, to cubic order.
 
     The Euler–Lagrange equations of :func:`quartic_lagrangian` are solved for
@@ -147,7 +147,7 @@ def cubic_forcing(model: str = "reduced") -> dict[str, sp.Expr]:
     linear part ``kappa x`` of ``F_x`` is kept: it is the detuning.
     """
     x, y, t, kappa = _lag.x, _lag.y, _lag.t, _lag.kappa
-    L = quartic_lagrangian(model)
+    L = quartic_lagrangian(model=model)
     xdd, ydd = sp.diff(x, t, 2), sp.diff(y, t, 2)
     eqs = [sp.expand(sp.diff(sp.diff(L, sp.diff(c, t)), t) - sp.diff(L, c)) for c in (x, y)]
     ax, ay = sp.symbols("a_x a_y")
@@ -165,7 +165,7 @@ def cubic_forcing(model: str = "reduced") -> dict[str, sp.Expr]:
 
 
 @_cached
-def averaged_equations(model: str = "reduced") -> dict[str, sp.Expr]:
+def averaged_equations(*, model: str = "reduced") -> dict[str, sp.Expr]:
     """Step 3: ``dA/dt`` and ``dB/dt``, averaged over the fast phase.
 
     With ``x = (A z + Abar/z)/2``, ``x' = i (A z - Abar/z)/2`` and ``z = e^{it}``
@@ -173,7 +173,7 @@ def averaged_equations(model: str = "reduced") -> dict[str, sp.Expr]:
     average ``<F_x e^{-it}>``; ``dA/dt = -i`` times it.
     """
     x, y, t = _lag.x, _lag.y, _lag.t
-    F = cubic_forcing(model)
+    F = cubic_forcing(model=model)
     rule = {
         sp.diff(x, t): sp.I * (A * _z - Abar / _z) / 2,
         sp.diff(y, t): sp.I * (B * _z - Bbar / _z) / 2,
@@ -187,7 +187,7 @@ def averaged_equations(model: str = "reduced") -> dict[str, sp.Expr]:
 
 
 @_cached
-def coefficients(model: str = "reduced") -> dict[str, sp.Expr]:
+def coefficients(*, model: str = "reduced") -> dict[str, sp.Expr]:
     """Step 4: the averaged equations' coefficients, exact.
 
     Returns
@@ -197,8 +197,8 @@ def coefficients(model: str = "reduced") -> dict[str, sp.Expr]:
         ``"self"`` (``s``), ``"cross"`` (``c``) and ``"coupling"`` (``g``), with
         ``dA/dt = -i [detuning A + s A^2 Abar + c A B Bbar + g Abar B^2]``.
     """
-    eA = sp.expand(sp.I * averaged_equations(model)["A"])
-    eB = sp.expand(sp.I * averaged_equations(model)["B"])
+    eA = sp.expand(sp.I * averaged_equations(model=model)["A"])
+    eB = sp.expand(sp.I * averaged_equations(model=model)["B"])
     poly = sp.Poly(eA, A, Abar, B, Bbar)
     out = {
         "detuning": poly.coeff_monomial(A),
@@ -224,13 +224,13 @@ def coefficients(model: str = "reduced") -> dict[str, sp.Expr]:
     return out
 
 
-def slow_hamiltonian(model: str = "reduced") -> sp.Expr:
+def slow_hamiltonian(*, model: str = "reduced") -> sp.Expr:
     """Step 5a: ``K(A, Abar, B, Bbar)`` with ``dA/dt = -i dK/dAbar``, ``dB/dt = -i dK/dBbar``.
 
     ``K = delta A Abar + (s/2)(|A|^4 + |B|^4) + c |A|^2 |B|^2 + (g/2)(Abar^2 B^2 + A^2 Bbar^2)``,
     with the detuning written as the symbol ``delta``.
     """
-    c = coefficients(model)
+    c = coefficients(model=model)
     s, cr, g = c["self"], c["cross"], c["coupling"]
     return (
         delta * A * Abar
@@ -240,7 +240,7 @@ def slow_hamiltonian(model: str = "reduced") -> sp.Expr:
     )
 
 
-def reduced_hamiltonian(model: str = "reduced") -> sp.Expr:
+def reduced_hamiltonian(*, model: str = "reduced") -> sp.Expr:
     """Step 5b: :func:`slow_hamiltonian` in ``p, q, psi``, less its constant ``(s/2) N^2``.
 
     ``K = delta p + (s/2)(p^2 + q^2) + c p q + g p q cos psi``; with
@@ -249,7 +249,7 @@ def reduced_hamiltonian(model: str = "reduced") -> sp.Expr:
     simplified; for both models ``s - c = g``, so it reads
     ``delta p - g p q (1 - cos psi)``.
     """
-    c = coefficients(model)
+    c = coefficients(model=model)
     s, cr, g = c["self"], c["cross"], c["coupling"]
     return delta * p - (s - cr) * p * q + g * p * q * sp.cos(psi)
 
@@ -274,29 +274,29 @@ def _conjugate(expr):
 
 def _flow(model):
     """``dA/dt, dAbar/dt, dB/dt, dBbar/dt`` from :func:`averaged_equations` (with ``delta``)."""
-    eq = averaged_equations(model)
+    eq = averaged_equations(model=model)
     kappa = _lag.kappa
     dA = sp.expand(eq["A"].subs(kappa, 2 * delta))
     dB = sp.expand(eq["B"].subs(kappa, 2 * delta))
     return {A: dA, Abar: _conjugate(dA), B: dB, Bbar: _conjugate(dB)}
 
 
-def time_derivative(expr, model: str = "reduced") -> sp.Expr:
+def time_derivative(expr, *, model: str = "reduced") -> sp.Expr:
     """``d expr/dt`` along the averaged flow (``expr`` in ``A, Abar, B, Bbar``)."""
     flow = _flow(model)
     return sp.expand(sum(sp.diff(expr, v) * dv for v, dv in flow.items()))
 
 
-def conserved_quantities(model: str = "reduced") -> dict[str, sp.Expr]:
+def conserved_quantities(*, model: str = "reduced") -> dict[str, sp.Expr]:
     """Two conserved quantities of the averaged flow: ``N = |A|^2 + |B|^2`` and ``K``.
 
     ``N`` is the total action (the energy of the linear motion); ``K`` is
     :func:`slow_hamiltonian`. Their :func:`time_derivative` is zero.
     """
-    return {"N": A * Abar + B * Bbar, "K": slow_hamiltonian(model)}
+    return {"N": A * Abar + B * Bbar, "K": slow_hamiltonian(model=model)}
 
 
-def polar_equations(model: str = "reduced") -> dict[str, sp.Expr]:
+def polar_equations(*, model: str = "reduced") -> dict[str, sp.Expr]:
     """The averaged flow in ``p = |A|^2``, ``q = |B|^2`` and the phases ``alpha, beta``.
 
     With ``A = sqrt(p) e^{i alpha}``, ``B = sqrt(q) e^{i beta}`` and
@@ -335,31 +335,31 @@ def polar_equations(model: str = "reduced") -> dict[str, sp.Expr]:
     return {k: sp.simplify(sp.expand(sp.expand_trig(v.rewrite(sp.cos)))) for k, v in out.items()}
 
 
-def hamiltonian_p_psi(model: str = "reduced") -> sp.Expr:
+def hamiltonian_p_psi(*, model: str = "reduced") -> sp.Expr:
     """``H(p, psi) = 2 K`` with ``q = N - p``: ``dpsi/dt = dH/dp``, ``dp/dt = -dH/dpsi``.
 
     For both models ``H = 2 delta p - 2 g p (N - p)(1 - cos psi)`` (the reduced
     model's ``g = 1/4`` gives the course's ``H = 2 delta p - p q (1 - cos psi)/2``).
     """
-    return sp.expand(2 * reduced_hamiltonian(model).subs(q, N - p))
+    return sp.expand(2 * reduced_hamiltonian(model=model).subs(q, N - p))
 
 
-def p_velocity_squared(model: str = "reduced") -> sp.Expr:
+def p_velocity_squared(*, model: str = "reduced") -> sp.Expr:
     """``(dp/dt)^2`` on the release's level ``H = H(p0, 0) = 2 delta p0``, as a cubic in ``p``.
 
     ``(dp/dt)^2 = (dH/dpsi)^2 = (2 g p q sin psi)^2`` with ``cos psi`` from
     ``H = 2 delta p0``; this is ``8 g delta (p - p0)(p1 - p)(p - p2)`` where
     ``p1, p2`` are the roots of ``p^2 - (N - k) p - k p0``, ``k = delta/(2 g)``.
     """
-    g = coefficients(model)["coupling"]
-    H = hamiltonian_p_psi(model)
+    g = coefficients(model=model)["coupling"]
+    H = hamiltonian_p_psi(model=model)
     cos_psi = sp.solve(sp.Eq(H.subs(sp.cos(psi), sp.Symbol("c")), 2 * delta * p0), "c")[0]
     qq = N - p
     sin2 = 1 - cos_psi**2
     return sp.factor(sp.expand((2 * g * p * qq) ** 2 * sin2))
 
 
-def period_integrand(model: str = "reduced") -> sp.Expr:
+def period_integrand(*, model: str = "reduced") -> sp.Expr:
     """``(dt/dphi)^2`` with ``p = p1 - (p1 - p0) sin^2 phi``: the period as an elliptic integral.
 
     Returns ``4/(8 g delta (p1 - p2)(1 - m sin^2 phi))`` with
@@ -367,18 +367,18 @@ def period_integrand(model: str = "reduced") -> sp.Expr:
     ``int_0^{pi/2} 2 dphi/sqrt(8 g delta (p1 - p2)(1 - m sin^2 phi))`` and
     ``T = 4 K(m)/sqrt(8 g delta (p1 - p2))``.
     """
-    g = coefficients(model)["coupling"]
+    g = coefficients(model=model)["coupling"]
     pp = p1 - (p1 - p0) * sp.sin(phi) ** 2
     dp_dphi = sp.diff(pp, phi)
     cubic = 8 * g * delta * (pp - p0) * (p1 - pp) * (pp - p2)
     return sp.simplify(sp.factor(dp_dphi**2 / cubic))
 
 
-def elliptic_period(model: str = "reduced") -> sp.Expr:
+def elliptic_period(*, model: str = "reduced") -> sp.Expr:
     """The period ``T = 4 K(m)/sqrt(8 g delta (p1 - p2))``, ``m = (p1 - p0)/(p1 - p2)``.
 
     ``K`` is SymPy's ``elliptic_k`` (argument the parameter ``m``).
     """
-    g = coefficients(model)["coupling"]
+    g = coefficients(model=model)["coupling"]
     m = (p1 - p0) / (p1 - p2)
     return 4 * sp.elliptic_k(m) / sp.sqrt(8 * g * delta * (p1 - p2))

@@ -60,10 +60,10 @@ def _compiled(model):
 
     if model not in d.MODELS:
         raise ValueError(f"model must be one of {', '.join(map(repr, MODELS))}; got {model!r}")
-    parts = d.reduced_parts(model)
-    K = d.normal_form(model)
+    parts = d.reduced_parts(model=model)
+    K = d.normal_form(model=model)
     v = (d.a, d.abar, d.b, d.bbar, d.c)
-    sv = d.slow_variables(model)
+    sv = d.slow_variables(model=model)
 
     def table(expr):
         poly = sp.Poly(expr, d.P, d.Q)
@@ -81,7 +81,7 @@ def _compiled(model):
 
 
 def _model(model):
-    coefficients(model)  # the ValueError naming the valid models
+    coefficients(model=model)  # the ValueError naming the valid models
     return _compiled(model)
 
 

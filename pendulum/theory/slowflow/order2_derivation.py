@@ -93,7 +93,7 @@ def _check(model):
 
 
 @_cached
-def hamiltonian(model: str = "reduced", *, exact: bool = False) -> sp.Expr:
+def hamiltonian(*, model: str = "reduced", exact: bool = False) -> sp.Expr:
     """Step 1: ``H(x, y, P_x, P_y)``, to sextic order in the amplitude (``exact=False``).
 
     ``reduced``: ``H = ((1 - kappa) P_x^2 + P_y^2)/2 - u^2/(2(1 + s)) + r^2/2``;
@@ -117,7 +117,7 @@ def hamiltonian(model: str = "reduced", *, exact: bool = False) -> sp.Expr:
 
 
 @_cached
-def complex_hamiltonian(model: str = "reduced") -> dict[str, sp.Expr]:
+def complex_hamiltonian(*, model: str = "reduced") -> dict[str, sp.Expr]:
     """Step 2: ``H`` in ``a, abar, b, bbar``, split as ``{"H0", "D", "H4", "H6"}``.
 
     ``x = sqrt(c) X``, ``P_x = P_X/sqrt(c)`` makes the x oscillator
@@ -125,7 +125,7 @@ def complex_hamiltonian(model: str = "reduced") -> dict[str, sp.Expr]:
     ``P_X = -i (a - abar)/sqrt(2)``, likewise ``y, b``. The coefficients are
     polynomials in ``c = sqrt(1 - kappa)`` (``kappa = 1 - c^2``), exact.
     """
-    H = hamiltonian(model)
+    H = hamiltonian(model=model)
     sc = sp.sqrt(c)
     H = H.subs({kappa: 1 - c**2}).subs(
         {_x: sc * _X, _px: _PX / sc, _y: _Y, _py: _PY}, simultaneous=True
@@ -190,33 +190,33 @@ def _solve_homological(rhs):
 
 
 @_cached
-def first_order(model: str = "reduced") -> dict[str, sp.Expr]:
+def first_order(*, model: str = "reduced") -> dict[str, sp.Expr]:
     """Step 3: ``K1 = D + <H4>`` and the generator ``W1`` (``{H0, W1} = <H4> - H4``)."""
-    h = complex_hamiltonian(model)
+    h = complex_hamiltonian(model=model)
     H4avg = average(h["H4"])
     W1 = _solve_homological(sp.expand(H4avg - h["H4"]))
     return {"K1": sp.expand(h["D"] + H4avg), "W1": W1}
 
 
 @_cached
-def second_order(model: str = "reduced") -> sp.Expr:
+def second_order(*, model: str = "reduced") -> sp.Expr:
     """Step 4: ``K2 = <H6 + (1/2){H1 + K1, W1}>``, ``H1 = D + H4``."""
-    h = complex_hamiltonian(model)
-    fo = first_order(model)
+    h = complex_hamiltonian(model=model)
+    fo = first_order(model=model)
     H1 = h["D"] + h["H4"]
     inner = sp.expand(h["H6"] + bracket(H1 + fo["K1"], fo["W1"]) / 2)
     return sp.expand(average(inner))
 
 
 @_cached
-def normal_form(model: str = "reduced") -> sp.Expr:
+def normal_form(*, model: str = "reduced") -> sp.Expr:
     """Step 5a: the slow Hamiltonian ``K1 + K2`` (``H0`` left out), coefficients in ``c``."""
-    K = sp.expand(first_order(model)["K1"] + second_order(model))
+    K = sp.expand(first_order(model=model)["K1"] + second_order(model=model))
     return sp.Add(*(sp.factor(co) * _mono(m) for m, co in _terms(K)))
 
 
 @_cached
-def reduced_parts(model: str = "reduced") -> dict[str, sp.Expr]:
+def reduced_parts(*, model: str = "reduced") -> dict[str, sp.Expr]:
     """Step 5b: ``F(P, Q)`` and ``g(P, Q)`` with ``K = F + g (abar^2 b^2 + a^2 bbar^2)``.
 
     Every monomial of :func:`normal_form` is ``P^k Q^m`` or
@@ -227,7 +227,7 @@ def reduced_parts(model: str = "reduced") -> dict[str, sp.Expr]:
     F = 0
     G = 0
     Gc = 0
-    for (k, l, m, n), co in _terms(normal_form(model)):
+    for (k, l, m, n), co in _terms(normal_form(model=model)):
         if k == l and m == n:
             F += co * P**k * Q**m
         elif l == k + 2 and m == n + 2:
@@ -242,26 +242,26 @@ def reduced_parts(model: str = "reduced") -> dict[str, sp.Expr]:
 
 
 @_cached
-def slow_variables(model: str = "reduced") -> dict[str, sp.Expr]:
+def slow_variables(*, model: str = "reduced") -> dict[str, sp.Expr]:
     """Step 6: ``zeta = z - {z, W1}`` (``z = a, b``), the slow variables of a phase point.
 
     ``K = exp(ad_W) H`` means ``H(z) = K(zeta)`` with ``z = zeta + {zeta, W} + ...``;
     inverted to first order in ``W1`` (the error is of the next order).
     """
-    W1 = first_order(model)["W1"]
+    W1 = first_order(model=model)["W1"]
     return {"a": sp.expand(a - bracket(a, W1)), "b": sp.expand(b - bracket(b, W1))}
 
 
-def period_polynomial(model: str = "reduced") -> sp.Expr:
+def period_polynomial(*, model: str = "reduced") -> sp.Expr:
     """Step 7: ``(dP/dt)^2 = 16 g^2 P^2 Q^2 - 4 (E - F)^2`` on the level ``K = E``.
 
     ``dP/dt = 2 Im(abar dK/dabar) = 4 g P Q sin chi``; ``cos chi`` from ``K = E``.
     """
-    r = reduced_parts(model)
+    r = reduced_parts(model=model)
     return sp.expand(16 * r["g"] ** 2 * P**2 * Q**2 - 4 * (E - r["F"]) ** 2)
 
 
-def first_order_identity(model: str = "reduced") -> sp.Expr:
+def first_order_identity(*, model: str = "reduced") -> sp.Expr:
     """``K1`` at leading order against the first-order slow flow: returns 0 when they agree.
 
     ``K1`` with ``a -> eps a`` etc., ``c -> sqrt(1 - eps^2 kappa)``, to order
@@ -271,12 +271,12 @@ def first_order_identity(model: str = "reduced") -> sp.Expr:
     """
     from . import derivation as sd
 
-    K1 = first_order(model)["K1"]
+    K1 = first_order(model=model)["K1"]
     e = K1.subs({v: eps * v for v in _VARS}, simultaneous=True)
     e = e.subs(c, sp.sqrt(1 - eps**2 * kappa))
     e = sp.expand(sp.series(e, eps, 0, 5).removeO())
     r2 = sp.sqrt(2)
-    K_first = sd.slow_hamiltonian(model).subs(
+    K_first = sd.slow_hamiltonian(model=model).subs(
         {sd.A: r2 * abar, sd.Abar: r2 * a, sd.B: r2 * bbar, sd.Bbar: r2 * b}, simultaneous=True
     )
     K_first = K_first.subs(sd.delta, kappa / 2)
