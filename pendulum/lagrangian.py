@@ -124,7 +124,7 @@ def _d(f, n=1):
     return sp.diff(f, t, n)
 
 
-def _cached(func):
+def cached(func):
     """Memoise a derivation; dict results are copied so callers may mutate them."""
     inner = lru_cache(maxsize=None)(func)
 
@@ -140,7 +140,7 @@ def _cached(func):
 
 
 # -------------------------------------------------------------- Lagrangians
-def coordinates(exact: bool = False) -> dict[str, sp.Expr]:
+def coordinates(*, exact: bool = False) -> dict[str, sp.Expr]:
     """The bob's Cartesian coordinates with respect to ``O``.
 
     Implements ``x_c = X + x``, ``y_c = y`` and ``eq:coordinate_zc``.
@@ -163,27 +163,27 @@ def coordinates(exact: bool = False) -> dict[str, sp.Expr]:
     return {"x_c": X + x, "y_c": y, "z_c": z_c}
 
 
-def kinetic_energy(exact: bool = False) -> sp.Expr:
+def kinetic_energy(*, exact: bool = False) -> sp.Expr:
     """``T = m (xc'^2 + yc'^2 + zc'^2)/2 + M* X'^2/2`` (rod as effective mass)."""
-    c = coordinates(exact)
+    c = coordinates(exact=exact)
     return (
         sp.Rational(1, 2) * m * (_d(c["x_c"]) ** 2 + _d(c["y_c"]) ** 2 + _d(c["z_c"]) ** 2)
         + sp.Rational(1, 2) * M_star * _d(X) ** 2
     )
 
 
-def potential_energy(exact: bool = False) -> sp.Expr:
+def potential_energy(*, exact: bool = False) -> sp.Expr:
     """``V = m g z_c + k X^2/2`` (rod as effective spring)."""
-    return m * g * coordinates(exact)["z_c"] + sp.Rational(1, 2) * k * X**2
+    return m * g * coordinates(exact=exact)["z_c"] + sp.Rational(1, 2) * k * X**2
 
 
-def lagrangian(exact: bool = False) -> sp.Expr:
+def lagrangian(*, exact: bool = False) -> sp.Expr:
     """The Lagrangian ``L = T - V`` built from the coordinates.
 
     With ``exact=False`` this is ``eq:Lxy``; with ``exact=True`` nothing is
     truncated (the string geometry is exact).
     """
-    return kinetic_energy(exact) - potential_energy(exact)
+    return kinetic_energy(exact=exact) - potential_energy(exact=exact)
 
 
 def paper_lagrangian() -> sp.Expr:
@@ -221,8 +221,8 @@ def _to_frequencies(expr: sp.Expr) -> sp.Expr:
     return sp.expand(expr.subs({g: omega_y**2 * l, k: omega_X**2 * m, M_star: gamma * m}))
 
 
-@_cached
-def equations_of_motion(exact: bool = False) -> dict[str, sp.Expr]:
+@cached
+def equations_of_motion(*, exact: bool = False) -> dict[str, sp.Expr]:
     """Euler-Lagrange equations of ``eq:Lxy`` (or the exact Lagrangian).
 
     Divided by ``m`` and written with ``omega_y**2 = g/l``,
@@ -233,7 +233,7 @@ def equations_of_motion(exact: bool = False) -> dict[str, sp.Expr]:
     dict
         ``{"x": ..., "y": ..., "X": ...}``; each expression equals zero.
     """
-    el = euler_lagrange(lagrangian(exact), (x, y, X))
+    el = euler_lagrange(lagrangian(exact=exact), (x, y, X))
     return {name: _to_frequencies(e / m) for name, e in zip(("x", "y", "X"), el, strict=True)}
 
 
@@ -280,7 +280,7 @@ def _linear_part(expr: sp.Expr, coords: Sequence[sp.Expr]) -> sp.Expr:
     return sp.expand(scaled.coeff(delta, 1))
 
 
-@_cached
+@cached
 def generating_system() -> dict[str, sp.Expr]:
     """``eq:generating equations``: ``eq:3D equations`` with the nonlinear terms dropped."""
     return {n: _linear_part(e, (x, y, X)) for n, e in equations_of_motion().items()}
@@ -295,7 +295,7 @@ def paper_generating_system() -> dict[str, sp.Expr]:
     }
 
 
-@_cached
+@cached
 def trial_solution_matrix() -> sp.Matrix:
     """Coefficient matrix of ``(X_0, x_0)`` after the trial solution ``eq:trial``.
 
@@ -326,8 +326,8 @@ def paper_characteristic_equation() -> sp.Expr:
     )
 
 
-@_cached
-def characteristic_roots(order: int = 1) -> dict[str, sp.Expr]:
+@cached
+def characteristic_roots(*, order: int = 1) -> dict[str, sp.Expr]:
     """The roots ``lambda**2`` of the characteristic equation, expanded in ``kappa``.
 
     The quadratic in ``lambda**2`` is solved exactly, with
@@ -377,13 +377,13 @@ def amplitude_ratio(lambda_squared: sp.Expr) -> sp.Expr:
     return ratio.subs(lam**2, lambda_squared)
 
 
-@_cached
+@cached
 def amplitude_ratios() -> dict[str, sp.Expr]:
     """``eq:lambda+- cases``: ``X_0/x_0`` at the first-order roots.
 
     Uses ``omega_X**2 = omega_y**2/kappa``.
     """
-    roots = characteristic_roots(1)
+    roots = characteristic_roots(order=1)
     out = {}
     for name in ("minus", "plus"):
         r = amplitude_ratio(roots[name]).subs(omega_X, omega_y / sp.sqrt(kappa))
@@ -397,7 +397,7 @@ def paper_amplitude_ratios() -> dict[str, sp.Expr]:
 
 
 # --------------------------------------------------------------- reduction
-@_cached
+@cached
 def reduced_equations() -> dict[str, sp.Expr]:
     """The two-dimensional model ``eq:simplified equations``, derived.
 
@@ -477,7 +477,7 @@ def _quadratic_part(L: sp.Expr, coords) -> sp.Expr:
     return sp.expand(L.xreplace(scale)).coeff(delta, 2)
 
 
-def model_lagrangian(name: str, rigid: bool = False) -> sp.Expr:
+def model_lagrangian(name: str, *, rigid: bool = False) -> sp.Expr:
     """Dimensionless Lagrangian of a numerical model of :mod:`pendulum.models`.
 
     Parameters
@@ -524,8 +524,8 @@ def _symbolise(exprs, coords):
     return [sp.expand(e.xreplace(rule)) for e in exprs], [acc[q] for q in coords]
 
 
-@_cached
-def model_equations(name: str, rigid: bool = False):
+@cached
+def model_equations(name: str, *, rigid: bool = False):
     """Euler-Lagrange equations of a model in mass-matrix form ``M a = f``.
 
     Returns
@@ -542,20 +542,20 @@ def model_equations(name: str, rigid: bool = False):
     coords = MODEL_COORDINATES[name]
     if rigid:
         coords = (x, y)
-    el = euler_lagrange(model_lagrangian(name, rigid), coords)
+    el = euler_lagrange(model_lagrangian(name, rigid=rigid), coords)
     exprs, acc = _symbolise(el, coords)
     M, f = sp.linear_eq_to_matrix(exprs, acc)
     return coords, M, f, acc
 
 
-@_cached
-def model_accelerations(name: str, rigid: bool = False) -> list[sp.Expr]:
+@cached
+def model_accelerations(name: str, *, rigid: bool = False) -> list[sp.Expr]:
     """The accelerations solved from :func:`model_equations` (``M.LUsolve(f)``)."""
-    _, M, f, _ = model_equations(name, rigid)
+    _, M, f, _ = model_equations(name, rigid=rigid)
     return list(M.LUsolve(f))
 
 
-def lambdify_rhs(name: str, rigid: bool = False) -> Callable:
+def lambdify_rhs(name: str, *, rigid: bool = False) -> Callable:
     """Compile the derived equations into a first-order right-hand side.
 
     Returns
@@ -569,7 +569,7 @@ def lambdify_rhs(name: str, rigid: bool = False) -> Callable:
     names = {x: "x", y: "y", X: "X"}
     pos = [STATE_SYMBOLS[names[q]] for q in coords]
     vel = [STATE_SYMBOLS["v" + names[q]] for q in coords]
-    acc = model_accelerations(name, rigid)
+    acc = model_accelerations(name, rigid=rigid)
     f = sp.lambdify([*pos, *vel, kappa, gamma], [*vel, *acc], modules="math", cse=True)
 
     def rhs(state, kappa_value, gamma_value):

@@ -5,12 +5,12 @@
 amplitudes ``(a, b)``: the frequencies defined after Eq. (36)
 (``eq:full x3``), the period Eq. (40) (``eq:T``) and the modulation depths
 of Eq. (39) (``eq:x & y final``). :func:`predict` solves the release
-equations (:mod:`pendulum.theory.multiscale_roots`) and returns the same
+equations (:mod:`pendulum.theory.multiscale.roots`) and returns the same
 :class:`~pendulum.records.Modulation` record that :func:`pendulum.modulation`
 measures from a simulation; :func:`trajectory` is the analytic ``x(t), y(t)``.
 
 Numbers only: this module does not import SymPy. The derivation of these
-formulas is :mod:`pendulum.theory.multiscale_derivation`.
+formulas is :mod:`pendulum.theory.multiscale.steps`.
 """
 
 from __future__ import annotations
@@ -19,12 +19,11 @@ import math
 
 import numpy as np
 
-from ..records import Modulation, Trajectory
-from .inputs import kappa_value as _kappa
-from .inputs import kappa_values as _check_kappa_array
-from .inputs import plain
-from .inputs import real_values as _amp
-from .multiscale_roots import NoPhysicalRoot, amplitude_roots, amplitudes, check_release
+from ..._checks import check_finite_values as _amp
+from ..._checks import check_kappa, check_release, plain
+from ..._checks import check_kappas as _check_kappa_array
+from ...records import Modulation, Trajectory
+from .roots import NoPhysicalRoot, amplitude_roots, amplitudes
 
 __all__ = [
     "NoPhysicalRoot",
@@ -56,14 +55,14 @@ SIGMA_FORMS = ("first-order", "printed", "exact-kappa")
 def _check_form(form):
     if form not in SIGMA_FORMS:
         valid = ", ".join(map(repr, SIGMA_FORMS))
-        raise ValueError(f"form must be one of {valid}; got {plain(form)}")
+        raise ValueError(f"form must be one of {valid}; got {plain(form, exact=True)}")
 
 
 def _out(v):
     return float(v) if np.ndim(v) == 0 else v
 
 
-def sigma_x(kappa, a, b=None, *, form: str = "first-order"):
+def sigma_x(kappa, a, *, b=None, form: str = "first-order"):
     """Main frequency of ``x``: ``sigma_x``, defined after ``eq:full x3``.
 
     Parameters
@@ -115,7 +114,7 @@ def sigma_y(kappa, a, b, *, form: str = "first-order"):
 def delta_sigma(kappa, a, b, *, form: str = "first-order"):
     """``Delta sigma = sigma_y - sigma_x`` (signed); first order: ``(a**2 - b**2 + 2 kappa)/4``."""
     sy = np.asarray(sigma_y(kappa, a, b, form=form))
-    return _out(sy - np.asarray(sigma_x(kappa, a, b, form=form)))
+    return _out(sy - np.asarray(sigma_x(kappa, a, b=b, form=form)))
 
 
 def period(kappa, a, b, *, form: str = "first-order"):
@@ -188,8 +187,8 @@ def _lines(kappa, x0, y0, form):
     """Amplitudes and frequencies of the four lines of ``eq:x & y final``."""
     _check_form(form)
     a_, b_ = amplitudes(kappa, x0, y0)
-    kappa = _kappa(kappa)
-    sx, sy = sigma_x(kappa, a_, b_, form=form), sigma_y(kappa, a_, b_, form=form)
+    kappa = check_kappa(kappa, whole_range=True)
+    sx, sy = sigma_x(kappa, a_, b=b_, form=form), sigma_y(kappa, a_, b_, form=form)
     cx = (1 - kappa) * a_ * b_**2 / (2 * b_**2 - a_**2 - 4 * kappa)
     cy = (1 - kappa) * a_**2 * b_ / (2 * a_**2 - b_**2 + 4 * kappa)
     return a_, b_, sx, sy, cx, cy
@@ -308,16 +307,18 @@ def predict_from_amplitudes(
     for motion along an axis.
     """
     _check_form(form)
-    kappa = _kappa(kappa)
+    kappa = check_kappa(kappa, whole_range=True)
     a, b = _amp("a", a), _amp("b", b)
     if np.ndim(a) or np.ndim(b):
-        raise ValueError(f"a and b must be scalars; got a={plain(a)}, b={plain(b)}")
+        raise ValueError(
+            f"a and b must be scalars; got a={plain(a, exact=True)}, b={plain(b, exact=True)}"
+        )
     info = {"a": a, "b": b, "kappa": kappa, "form": form}
     info.update(meta or {})
     if a == 0 and b == 0:
         raise ValueError("a and b are both zero: the bob is at rest, nothing to predict")
     if a == 0 or b == 0:
-        sx = None if a == 0 else sigma_x(kappa, a, b, form=form)
+        sx = None if a == 0 else sigma_x(kappa, a, b=b, form=form)
         sy = None if b == 0 else sigma_y(kappa, a, b, form=form)
         return Modulation(
             sigma_x=sx,
@@ -331,7 +332,7 @@ def predict_from_amplitudes(
             source="multiscale",
             meta=info,
         )
-    sx, sy = sigma_x(kappa, a, b, form=form), sigma_y(kappa, a, b, form=form)
+    sx, sy = sigma_x(kappa, a, b=b, form=form), sigma_y(kappa, a, b, form=form)
     ds = sy - sx
     return Modulation(
         sigma_x=sx,
