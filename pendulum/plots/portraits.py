@@ -1,6 +1,6 @@
 """The slow flow's phase portrait, drawn from the portraits the theory computed.
 
-The caller computes each panel with :func:`pendulum.theory.slowflow_portrait.portrait`
+The caller computes each panel with :func:`pendulum.theory.slowflow.portrait.portrait`
 and passes the records; the figure only draws them.
 """
 
@@ -24,14 +24,14 @@ def phase_portrait(portraits: Sequence, *, levels: int = 14, figsize=None):
     """The slow flow's phase portraits, one panel each, as the theory computed them.
 
     Each panel shows, in ``ψ = 2 (arg B − arg A)`` and ``P = |A|²/N``
-    (:mod:`pendulum.theory.slowflow_portrait`): level curves of the reduced
+    (:mod:`pendulum.theory.slowflow.portrait`): level curves of the reduced
     Hamiltonian (grey), the separatrix (black, dashed), the release orbit (the
     slow flow's colour) and the release point. At ``κ = 0`` the release is a
     fixed point and the line ``ψ = 0`` is drawn as the line of fixed points.
 
     Parameters
     ----------
-    portraits : sequence of pendulum.theory.slowflow_portrait.Portrait
+    portraits : sequence of pendulum.theory.slowflow.portrait.Portrait
         One panel each (1 to 4 panels), e.g.
         ``[portrait(k, 0.1, 0.2) for k in (0.01, 0.001, 0.0)]``. A portrait of the
         ``"sphere"`` model draws its orbit in that model's colour.
