@@ -126,7 +126,7 @@ def callback_overhead(repeat):
     from pendulum import simulation
 
     m = pendulum.get_model("reduced")
-    ta, _ = simulation._compiled(m, float(np.finfo(float).eps))
+    ta, _ = simulation.compiled(m, float(np.finfo(float).eps))
     grid = np.linspace(0.0, T_MAX, 4 * int(T_MAX) + 1)
 
     def run(**kw):

@@ -11,10 +11,11 @@ to SI units.
 >>> print(mod.table(theory))               # field by field
 """
 
+from .batch import simulate_many
 from .models import get_model, model_names
 from .params import Params
 from .records import Modulation, Trajectory
-from .simulation import IntegrationError, available_backends, simulate, simulate_many
+from .simulation import IntegrationError, available_backends, simulate
 from .spectral import ModulationWarning, Peaks, Spectrum, modulation, modulation_of, peaks, spectrum
 
 __all__ = [

@@ -21,7 +21,7 @@ from ._checks import (  # noqa: F401
     plain,
 )
 
-__all__ = ["Params"]
+__all__ = ["Params", "time_unit"]
 
 
 @dataclass(frozen=True)
@@ -126,3 +126,11 @@ class Params:
     def metres(self, length):
         """Convert a dimensionless length (units of ``l``) to metres."""
         return length * self.l
+
+
+def time_unit(length: float, *, g: float = 9.81) -> float:
+    """The time unit ``1/omega_y = sqrt(l/g)`` in seconds, for a string ``length`` in m.
+
+    It does not depend on κ, so it exists for the rigid support (κ = 0) too.
+    """
+    return math.sqrt(check_positive("length", length) / check_positive("g", g))

@@ -1,6 +1,6 @@
 """Integrating the models: a fast heyoka backend and a portable scipy one.
 
-:func:`simulate` integrates one trajectory; :func:`simulate_many` runs a
+:func:`simulate` integrates one trajectory; :func:`pendulum.batch.simulate_many` runs a
 sweep on all cores. Both return :class:`~pendulum.records.Trajectory`.
 
 Backends
@@ -31,33 +31,25 @@ balance, including the work done by damping, must hold to
 
 from __future__ import annotations
 
-import copy
 import math
-import multiprocessing
-import os
-import signal
 import sys
 import threading
 import time
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
 
 from ._checks import check_finite, check_gamma, check_int, check_kappa, plain
 from .models import Model, damped_rhs, float_rhs, get_model, model_names
-from .progress import progress_bar
 from .records import Trajectory
 
 __all__ = [
     "simulate",
-    "simulate_many",
     "available_backends",
     "default_backend",
     "estimate_cost",
     "rod_frequency",
     "IntegrationError",
-    "FailedRun",
     "DEFAULT_GAMMA",
     "TOL_MIN",
     "STEP_FACTOR",
@@ -183,7 +175,7 @@ def default_backend() -> str:
 
 # --------------------------------------------------------- the problem
 @dataclass(frozen=True)
-class _Run:
+class Run:
     """One validated integration problem: everything a backend needs."""
 
     name: str  # public model name
@@ -317,9 +309,9 @@ def _check_cost(name, m: Model, kappa, gamma, t_max, n, backend, damped):
         )
 
 
-def _prepare(
+def prepare(
     kappa, x0, y0, t_max, *, n, model, gamma, vx0, vy0, backend, rod_start, damping, tol
-) -> _Run:
+) -> Run:
     """Validate every input, check the cost, and bundle what the integrators need."""
     names = model_names()
     if not isinstance(model, str) or model not in names:
@@ -365,7 +357,7 @@ def _prepare(
         state0 = [x0, y0, vx0, vy0]
     if damping != 0:
         state0.append(0.0)  # the dissipated work W
-    return _Run(
+    return Run(
         name=model,
         model=m,
         kappa=kappa,
@@ -389,18 +381,18 @@ _TA_LOCKS: dict[tuple, threading.Lock] = {}
 _CACHE_LOCK = threading.Lock()
 
 
-def _ta_key(model: Model, tol: float, damped: bool) -> tuple:
+def ta_key(model: Model, tol: float, damped: bool) -> tuple:
     return (model.name, model.variables[2], tol, damped)  # variables tell rigid variants
 
 
-def _compiled(model: Model, tol: float, damped: bool = False):
+def compiled(model: Model, tol: float, damped: bool = False):
     """The heyoka integrator for ``model``, compiled once per process.
 
     ``kappa``, ``gamma`` (and ``damping`` for the damped variant, whose state
     carries the dissipated work last) are runtime parameters ``par[0]``,
     ``par[1]``, ``par[2]``.
     """
-    key = _ta_key(model, tol, damped)
+    key = ta_key(model, tol, damped)
     with _CACHE_LOCK:
         ta = _TA_CACHE.get(key)
         if ta is None:
@@ -421,7 +413,7 @@ class _Interrupted(Exception):
     """A sweep was stopped (Ctrl-C) while this run was integrating."""
 
 
-def _run_heyoka(ta, run: _Run, stop: threading.Event | None = None):
+def run_heyoka(ta, run: Run, stop: threading.Event | None = None):
     ta.time = 0.0
     ta.state[:] = run.state0
     ta.pars[:] = [run.kappa, run.gamma, run.damping][: len(ta.pars)]
@@ -461,7 +453,7 @@ def _run_heyoka(ta, run: _Run, stop: threading.Event | None = None):
     return out
 
 
-def _rod_hint(run: _Run) -> str:
+def _rod_hint(run: Run) -> str:
     """For a rod started on its slow manifold: the hint that a start at rest may work."""
     if not run.model.has_rod or run.state0[2] == 0:
         return ""
@@ -471,10 +463,10 @@ def _rod_hint(run: _Run) -> str:
     )
 
 
-def _heyoka(run: _Run):
-    ta, lock = _compiled(run.model, run.tol, run.damped)
+def _heyoka(run: Run):
+    ta, lock = compiled(run.model, run.tol, run.damped)
     with lock:
-        return _run_heyoka(ta, run)
+        return run_heyoka(ta, run)
 
 
 # ------------------------------------------------------------------- scipy
@@ -482,7 +474,7 @@ class _OverBudget(Exception):
     """A scipy run exceeded its wall-clock budget (``args[0]`` is the time reached)."""
 
 
-def _scipy(run: _Run):
+def _scipy(run: Run):
     from scipy.integrate import solve_ivp
 
     rtol = max(run.tol, 1e-13)
@@ -551,7 +543,7 @@ def _scipy(run: _Run):
 
 
 # --------------------------------------------------------------- interface
-def _trajectory(out: np.ndarray, run: _Run) -> Trajectory:
+def to_trajectory(out: np.ndarray, run: Run) -> Trajectory:
     m = run.model
     cols = out.T
     dissipated = cols[m.dim] if run.damped else None
@@ -582,7 +574,7 @@ def _trajectory(out: np.ndarray, run: _Run) -> Trajectory:
     )
 
 
-def _check_energy(traj: Trajectory) -> Trajectory:
+def check_energy(traj: Trajectory) -> Trajectory:
     """Reject a run that silently lost accuracy (e.g. a singular chart).
 
     For a damped run the balance includes the work the damping dissipated
@@ -605,9 +597,9 @@ def _check_energy(traj: Trajectory) -> Trajectory:
     return traj
 
 
-def _integrate(run: _Run) -> Trajectory:
+def integrate(run: Run) -> Trajectory:
     out = _heyoka(run) if run.backend == "heyoka" else _scipy(run)
-    return _check_energy(_trajectory(out, run))
+    return check_energy(to_trajectory(out, run))
 
 
 def simulate(
@@ -685,7 +677,7 @@ def simulate(
     >>> traj.x[0], traj.y[0]
     (0.04, 0.08)
     """
-    run = _prepare(
+    run = prepare(
         kappa,
         x0,
         y0,
@@ -700,242 +692,4 @@ def simulate(
         damping=damping,
         tol=tol,
     )
-    return _integrate(run)
-
-
-# ------------------------------------------------------------------ sweeps
-@dataclass(frozen=True)
-class FailedRun:
-    """A point of :func:`simulate_many` whose integration failed (``keep_failures=True``).
-
-    Attributes
-    ----------
-    index : int
-        Its place in the (flattened, C-order) sweep.
-    point : dict
-        ``model, kappa, gamma, x0, y0, vx0, vy0, t_max`` of the point.
-    error : Exception
-        The :class:`IntegrationError` (or ``ValueError``) it raised; its message
-        starts with ``point i of the sweep (...)``.
-    """
-
-    index: int
-    point: dict
-    error: Exception
-
-    @property
-    def message(self) -> str:
-        """The error's message."""
-        return str(self.error)
-
-
-def _failed_run(i: int, run: _Run, exc: Exception) -> FailedRun:
-    point = {
-        "model": run.name, "kappa": run.kappa, "gamma": run.gamma, "x0": run.x0,
-        "y0": run.y0, "vx0": run.vx0, "vy0": run.vy0, "t_max": run.t_max,
-    }  # fmt: skip
-    return FailedRun(index=i, point=point, error=_failed_point(i, run, exc))
-
-
-def _failed_point(i: int, run: _Run, exc: Exception) -> Exception:
-    """The same error, saying which point of the sweep failed."""
-    new = type(exc)(f"point {i} of the sweep ({run.where}): {exc}")
-    new.__cause__ = exc
-    return new
-
-
-def _ignore_sigint():  # pragma: no cover - runs in the worker processes
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def _integrate_indexed(item):  # pragma: no cover - runs in the worker processes
-    i, run = item
-    try:
-        return i, _integrate(run), None
-    except (IntegrationError, ValueError) as exc:
-        return i, None, exc
-
-
-def _sweep_heyoka(runs: list[_Run], workers: int, bar, keep: bool = False) -> list[Trajectory]:
-    local = threading.local()
-    stop = threading.Event()
-
-    def work(i):
-        run = runs[i]
-        cache = getattr(local, "cache", None)
-        if cache is None:
-            cache = local.cache = {}
-        key = _ta_key(run.model, run.tol, run.damped)
-        if key not in cache:
-            ta, lock = _compiled(run.model, run.tol, run.damped)
-            with lock:
-                cache[key] = copy.deepcopy(ta)
-        try:
-            return _check_energy(_trajectory(_run_heyoka(cache[key], run, stop), run))
-        except (IntegrationError, ValueError) as exc:
-            if keep:
-                return _failed_run(i, run, exc)
-            raise _failed_point(i, run, exc) from exc
-
-    results: list[Trajectory] = [None] * len(runs)  # type: ignore[list-item]
-    pool = ThreadPoolExecutor(max_workers=workers)
-    try:
-        futures = [pool.submit(work, i) for i in range(len(runs))]
-        for i, f in enumerate(futures):
-            results[i] = f.result()
-            bar.update(1)
-    except BaseException:  # Ctrl-C or a failing point: stop everything now
-        stop.set()
-        pool.shutdown(wait=True, cancel_futures=True)
-        raise
-    pool.shutdown(wait=True)
-    return results
-
-
-def _sweep_scipy(runs: list[_Run], workers: int, bar, keep: bool = False) -> list[Trajectory]:
-    results: list[Trajectory] = [None] * len(runs)  # type: ignore[list-item]
-    if workers == 1 or len(runs) == 1:
-        for i, run in enumerate(runs):
-            try:
-                results[i] = _integrate(run)
-            except (IntegrationError, ValueError) as exc:
-                if not keep:
-                    raise _failed_point(i, run, exc) from exc
-                results[i] = _failed_run(i, run, exc)
-            bar.update(1)
-        return results
-    # Workers ignore SIGINT: Ctrl-C reaches the parent, which terminates them.
-    # At most ``window`` runs are queued at a time (each pickles to a few
-    # hundred bytes), so the pool's task pipe never fills and terminate()
-    # cannot block on it.
-    procs = min(workers, len(runs))
-    window = 2 * procs
-    pool = multiprocessing.Pool(procs, initializer=_ignore_sigint)
-    try:
-        pending = {}
-        queued = 0
-        for i in range(len(runs)):
-            while queued < len(runs) and queued < i + window:
-                pending[queued] = pool.apply_async(_integrate_indexed, ((queued, runs[queued]),))
-                queued += 1
-            _, traj, exc = pending.pop(i).get()
-            if exc is not None and not keep:
-                raise _failed_point(i, runs[i], exc) from exc
-            results[i] = traj if exc is None else _failed_run(i, runs[i], exc)
-            bar.update(1)
-    except BaseException:
-        pool.terminate()
-        pool.join()
-        raise
-    pool.close()
-    pool.join()
-    return results
-
-
-def simulate_many(
-    kappa,
-    x0,
-    y0,
-    t_max: float,
-    *,
-    n: int | None = None,
-    model: str = "reduced",
-    gamma=DEFAULT_GAMMA,
-    vx0=0.0,
-    vy0=0.0,
-    backend: str = "auto",
-    rod_start: str = "slow",
-    tol: float | None = None,
-    damping: float = 0.0,
-    workers: int | None = None,
-    progress: bool = False,
-    keep_failures: bool = False,
-) -> list[Trajectory]:
-    """Integrate a sweep of trajectories in parallel.
-
-    ``kappa``, ``x0``, ``y0``, ``gamma``, ``vx0`` and ``vy0`` broadcast
-    against each other; ``t_max`` and ``n`` are shared. The heyoka backend
-    runs copies of the compiled integrator on a thread pool (heyoka releases
-    the GIL); the scipy backend uses a process pool. Every point is validated
-    (and its cost checked) before any work starts.
-
-    Ctrl-C stops the sweep within a fraction of a second on both backends:
-    running integrations stop, pending ones are cancelled, worker processes
-    are terminated, and ``KeyboardInterrupt`` propagates.
-
-    Parameters
-    ----------
-    workers : int, optional
-        Number of threads/processes, default ``os.cpu_count()``.
-    progress : bool
-        Show a progress bar (:func:`pendulum.progress.progress_bar`) while
-        the sweep runs.
-    keep_failures : bool
-        ``False`` (default): the first point whose integration fails stops
-        the sweep with its error. ``True``: every point runs, and a failed
-        one is a :class:`FailedRun` (the point, the error) in its place in
-        the list, beside the finished trajectories. Invalid input is refused
-        up front either way.
-
-    Returns
-    -------
-    list of Trajectory (and FailedRun with ``keep_failures=True``)
-        In the (flattened, C-order) order of the broadcast inputs.
-
-    Raises
-    ------
-    ValueError, IntegrationError
-        As :func:`simulate`; for a failing point, the message starts with
-        ``point i of the sweep (model=..., kappa=..., x0=..., y0=...)``.
-
-    See Also
-    --------
-    simulate : the meaning of every other parameter.
-    """
-    try:
-        arrays = np.broadcast_arrays(
-            *(np.asarray(v, dtype=float) for v in (kappa, x0, y0, gamma, vx0, vy0))
-        )
-    except (TypeError, ValueError) as exc:
-        raise ValueError(
-            f"kappa, x0, y0, gamma, vx0 and vy0 must be numbers or arrays that broadcast "
-            f"together ({exc})"
-        ) from None
-    if workers is not None:
-        workers = check_int("workers", workers, minimum=1)
-    if not isinstance(keep_failures, (bool, np.bool_)):
-        raise ValueError(f"keep_failures must be True or False; got {plain(keep_failures)}")
-    points = list(zip(*(arr.ravel() for arr in arrays), strict=True))
-    runs = []
-    for i, (k, a, b, g, u, v) in enumerate(points):  # validate everything before any work
-        try:
-            runs.append(
-                _prepare(
-                    k,
-                    a,
-                    b,
-                    t_max,
-                    n=n,
-                    model=model,
-                    gamma=g,
-                    vx0=u,
-                    vy0=v,
-                    backend=backend,
-                    rod_start=rod_start,
-                    damping=damping,
-                    tol=tol,
-                )  # fmt: skip
-            )
-        except ValueError as exc:
-            if len(points) == 1:
-                raise
-            raise ValueError(
-                f"point {i} of the sweep (kappa={plain(k)}, x0={plain(a)}, y0={plain(b)}): {exc}"
-            ) from None
-    if not runs:
-        return []
-    workers = workers or os.cpu_count() or 1
-    with progress_bar(len(runs), enabled=progress, desc="simulating") as bar:
-        if runs[0].backend == "heyoka":
-            return _sweep_heyoka(runs, workers, bar, bool(keep_failures))
-        return _sweep_scipy(runs, workers, bar, bool(keep_failures))
+    return integrate(run)

@@ -25,7 +25,8 @@ import numpy as np
 
 from . import precomputed
 from ._checks import check_finite
-from .simulation import default_backend, simulate_many
+from .batch import simulate_many
+from .simulation import default_backend
 from .spectral import peaks
 
 __all__ = [

@@ -20,8 +20,9 @@ import pytest
 
 import pendulum
 from pendulum import simulation, studies, theory
+from pendulum.batch import FailedRun
 from pendulum.records import Trajectory
-from pendulum.simulation import FailedRun, IntegrationError
+from pendulum.simulation import IntegrationError
 from pendulum.spectral import ModulationWarning
 from pendulum.theory import slowflow
 from pendulum.theory.slowflow import order2 as slowflow_order2
@@ -237,14 +238,14 @@ POINTS = ([0.01, 0.01, 0.01], [0.03, 0.05, 0.04], [0.06, 0.1, 0.08])
 @pytest.fixture
 def one_point_fails(monkeypatch):
     """The point x0 = 0.05 fails its accuracy check (its run, not its validation)."""
-    real = simulation._check_energy
+    real = simulation.check_energy
 
     def check(traj):
         if traj.x0 == 0.05 and traj.t_max > 1:
             raise IntegrationError("synthetic accuracy failure")
         return real(traj)
 
-    monkeypatch.setattr(simulation, "_check_energy", check)
+    monkeypatch.setattr(simulation, "check_energy", check)
 
 
 def test_simulate_many_stops_at_a_failure_by_default(one_point_fails):

@@ -15,7 +15,7 @@ PKG = Path(__file__).resolve().parents[1] / "pendulum"
 LAYERS = {
     **dict.fromkeys(("records", "params", "models", "lagrangian", "labels", "paper"), 0),
     **dict.fromkeys(("progress", "errata", "data", "naff", "precomputed", "_checks"), 0),
-    **dict.fromkeys(("simulation", "spectral"), 1),
+    **dict.fromkeys(("simulation", "spectral", "batch"), 1),
     **dict.fromkeys(("theory", "multiscale", "slowflow", "surfaces"), 2),
     **dict.fromkeys(("studies", "exercises"), 3),
     **dict.fromkeys(("plots", "tables", "typeset"), 4),

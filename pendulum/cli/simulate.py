@@ -188,7 +188,7 @@ def run(args) -> int:
     for note in notes:
         print(f"note: {note}")
     if args.length is not None:
-        from ..interactive.explorer import time_unit
+        from ..params import time_unit
 
         scale = time_unit(args.length)
         for m in (num, *preds):

@@ -29,13 +29,13 @@ import functools
 import math
 import time
 import warnings
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from .. import spectral as _spectral
-from ..params import Params, check_finite, check_positive
+from ..params import Params, check_finite, check_positive, time_unit
 from ..records import Modulation, Trajectory
 from ..simulation import DEFAULT_GAMMA, simulate
 from ..spectral import Spectrum, modulation, peaks, spectrum
@@ -80,15 +80,6 @@ NO_MODULATION = f"no modulation predicted: a unit of {FALLBACK_PERIOD:g}"
 #: The theories whose period is the unit of the time span, best first.
 BEST_PREDICTION = ("slowflow", "multiscale")
 
-_G = next(f.default for f in fields(Params) if f.name == "g")
-
-
-def time_unit(length: float, *, g: float = _G) -> float:
-    """The time unit ``1/omega_y = sqrt(l/g)`` in seconds, for a string ``length`` in m.
-
-    It does not depend on κ, so it exists for the rigid support (κ = 0) too.
-    """
-    return math.sqrt(check_positive("length", length) / check_positive("g", g))
 
 
 @dataclass

@@ -28,8 +28,9 @@ from typing import Any
 
 import numpy as np
 
+from ..batch import simulate_many
 from ..labels import source_label
-from ..simulation import DEFAULT_GAMMA, simulate, simulate_many
+from ..simulation import DEFAULT_GAMMA, simulate
 from .analysis import analyse
 from .result import MeasuredModulation
 from .synthetic import synthetic_measurement

@@ -80,7 +80,7 @@ def spectrum(
     fig, ax = axes_or_new(ax, figsize=(5.6, 3.4))
     styles = {"x": "-", "y": "--"}
     for comp in components:
-        sp = fft_spectrum(traj, comp, pad=pad)
+        sp = fft_spectrum(traj, component=comp, pad=pad)
         ax.semilogy(
             sp.omega,
             np.maximum(sp.amplitude, floor * 1e-2),

@@ -29,8 +29,9 @@ import numpy as np
 
 from .. import precomputed
 from .._checks import check_finite, plain
+from ..batch import FailedRun, simulate_many
 from ..records import MODULATION_FIELDS, Modulation, Trajectory
-from ..simulation import FailedRun, IntegrationError, default_backend, simulate, simulate_many
+from ..simulation import IntegrationError, default_backend, simulate
 from ..spectral import ModulationWarning, modulation
 from ..theory import get as get_theory
 from ..theory import names as theory_names
