@@ -5,7 +5,7 @@
 #   make test        every test: unit, core without heyoka, exercise notebooks, browser
 #   make check-html  check the built book in headless Chromium (after make book)
 #   make bench       benchmarks (print timings and ratios; never fail on timing)
-#   make lint        ruff check + ruff format --check
+#   make lint        ruff check + ruff format --check + import-linter (the layers)
 #   make exercises   student copies of the exercise notebooks in book/exercises/student
 #   make install     only create .venv and install the locked environment into it
 #   make lock        re-write the lock files from pyproject.toml (keeps every pin it can)
@@ -159,6 +159,7 @@ bench: $(STAMP)
 lint: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
+	$(BIN)/lint-imports --no-cache pyproject.toml
 
 format: $(STAMP)
 	$(BIN)/ruff check --fix .
