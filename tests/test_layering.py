@@ -73,7 +73,9 @@ FILES = sorted(p for p in PKG.rglob("*.py") if p != PKG / "__init__.py")
 
 def test_the_table_covers_the_tree():
     units = {_unit(p) for p in FILES}
-    assert not units - set(LAYER), f"give these a layer in pyproject.toml: {sorted(units - set(LAYER))}"
+    assert not units - set(LAYER), (
+        f"give these a layer in pyproject.toml: {sorted(units - set(LAYER))}"
+    )
     assert not set(LAYER) - units, f"layers name modules that do not exist: {set(LAYER) - units}"
 
 
@@ -123,7 +125,9 @@ def test_contributing_shows_the_table():
 def test_the_checks_can_fail(tmp_path):
     # an upward import, a sideways one and a private name, written where ast must see them
     f = tmp_path / "x.py"
-    f.write_text("def f():\n    from pendulum.cli import main\n    from pendulum.plots import _private\n")
+    f.write_text(
+        "def f():\n    from pendulum.cli import main\n    from pendulum.plots import _private\n"
+    )
     seen = [(t, n) for _, t, n in _imports_at(f)]
     assert (["cli"], ["main"]) in seen and (["plots"], ["_private"]) in seen
     assert LAYER["cli"] < LAYER["simulation"] and LAYER["plots"] == LAYER["tables"]

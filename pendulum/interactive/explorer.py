@@ -81,7 +81,6 @@ NO_MODULATION = f"no modulation predicted: a unit of {FALLBACK_PERIOD:g}"
 BEST_PREDICTION = ("slowflow", "multiscale")
 
 
-
 @dataclass
 class Prediction:
     """One theory's prediction and its status for the readout.
