@@ -2,7 +2,7 @@
 
 Everything that prints or draws a quantity or a source reads its label here:
 :class:`pendulum.records.Modulation` tables, :mod:`pendulum.plots`,
-:mod:`pendulum.tables`, :mod:`pendulum.widgets`, the CLI and the theory
+:mod:`pendulum.tables`, :mod:`pendulum.interactive`, the CLI and the theory
 registry :mod:`pendulum.theory`. No other module keeps a table of labels.
 
 This module is in the bottom layer: it imports nothing from the package.

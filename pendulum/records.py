@@ -5,7 +5,7 @@
 returns: numerical spectra (:func:`pendulum.modulation`), the paper's
 formulas (:func:`pendulum.multiscale.predict`), the resonant slow flow
 (:func:`pendulum.slowflow.predict`) and measured data
-(:func:`pendulum.experiment.analyse`). Numbers and theory therefore compare
+(:func:`pendulum.lab.analyse`). Numbers and theory therefore compare
 field by field.
 """
 

@@ -504,7 +504,7 @@ def _measure(x, y, dt, *, n_lines, method, damping, t0, meta, stacklevel) -> Mod
                 f" and the frequencies drift with it). A usable window is at most "
                 f"MAX_DECAY / damping = {MAX_DECAY / damping:.4g} time units long, e.g. "
                 f"traj.window(0, {MAX_DECAY / damping:.4g}); it must also hold a few "
-                "modulation periods, or use pendulum.experiment.analyse for decaying data"
+                "modulation periods, or use pendulum.lab.analyse for decaying data"
             )
         undo = np.exp(damping * np.arange(len(x)) * dt)  # from the record's first sample
         x, y = x * undo, y * undo

@@ -46,7 +46,7 @@ def exercises() -> list[Exercise]:
             if not hasattr(rec, attr):
                 return f"got a {type(rec).__name__}; expected the Modulation record of analyse."
         if rec.source != "experiment":
-            return "use experiment.analyse on the track."
+            return "use lab.analyse on the track."
         rot = rec.rotation
         if rot is None or abs(rot - math.radians(2.0)) > 0.01:
             if rot is not None and abs(rot - 2.0) < 1e-9:

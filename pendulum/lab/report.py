@@ -242,7 +242,7 @@ def comparison(result: Comparison, *, caption: str | None = None) -> Table:
     )
     return table(
         rows,
-        ["source", "T (s)", "vs measured", "in error bars", "note"],
+        ["source", "T (s)", "(source − measured)/measured", "in error bars", "note"],
         caption=cap,
     )
 

@@ -38,10 +38,7 @@ CONVENTION = re.compile(r"\([^()]*?\S\s[−-]\s\S[^()]*\)\s*/")
 
 #: Headers written by a package function outside the book (pendulum/lab_report.py,
 #: ``comparison``): renamed there, the mark turns this page's check into a pass (strict).
-PENDING = {
-    "book/08_your_pendulum": "lab_report.comparison's header 'vs measured' states no sign "
-    "convention (pendulum/lab_report.py: '(source − measured)/measured')",
-}
+PENDING: dict[str, str] = {}
 
 
 def _text(node) -> str:
