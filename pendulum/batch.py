@@ -91,11 +91,13 @@ def _sweep_heyoka(runs: list[sim.Run], workers: int, bar, keep: bool = False) ->
             cache = local.cache = {}
         key = sim.ta_key(run.model, run.tol, run.damped)
         if key not in cache:
-            ta, lock = sim.compiled(run.model, run.tol, run.damped)
+            ta, lock = sim.compiled(run.model, run.tol, damped=run.damped)
             with lock:
                 cache[key] = copy.deepcopy(ta)
         try:
-            return sim.check_energy(sim.to_trajectory(sim.run_heyoka(cache[key], run, stop), run))
+            return sim.check_energy(
+                sim.to_trajectory(sim.run_heyoka(cache[key], run, stop=stop), run)
+            )
         except (IntegrationError, ValueError) as exc:
             if keep:
                 return _failed_run(i, run, exc)

@@ -385,7 +385,7 @@ def ta_key(model: Model, tol: float, damped: bool) -> tuple:
     return (model.name, model.variables[2], tol, damped)  # variables tell rigid variants
 
 
-def compiled(model: Model, tol: float, damped: bool = False):
+def compiled(model: Model, tol: float, *, damped: bool = False):
     """The heyoka integrator for ``model``, compiled once per process.
 
     ``kappa``, ``gamma`` (and ``damping`` for the damped variant, whose state
@@ -413,7 +413,7 @@ class _Interrupted(Exception):
     """A sweep was stopped (Ctrl-C) while this run was integrating."""
 
 
-def run_heyoka(ta, run: Run, stop: threading.Event | None = None):
+def run_heyoka(ta, run: Run, *, stop: threading.Event | None = None):
     ta.time = 0.0
     ta.state[:] = run.state0
     ta.pars[:] = [run.kappa, run.gamma, run.damping][: len(ta.pars)]
@@ -464,7 +464,7 @@ def _rod_hint(run: Run) -> str:
 
 
 def _heyoka(run: Run):
-    ta, lock = compiled(run.model, run.tol, run.damped)
+    ta, lock = compiled(run.model, run.tol, damped=run.damped)
     with lock:
         return run_heyoka(ta, run)
 

@@ -287,7 +287,7 @@ _CHILD = textwrap.dedent(
     """
     import contextlib, sys
     import pendulum
-    from pendulum import simulation
+    from pendulum import batch
 
     @contextlib.contextmanager
     def announcing_bar(total, **kwargs):
@@ -301,7 +301,7 @@ _CHILD = textwrap.dedent(
                 return lambda *a, **k: None
         yield Bar()
 
-    simulation.progress_bar = announcing_bar
+    batch.progress_bar = announcing_bar
     print("ready", flush=True)
     try:
         pendulum.simulate_many([0.01] * 400, 0.04, 0.08, float(sys.argv[2]),
