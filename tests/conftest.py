@@ -2,6 +2,7 @@
 
 import os
 import sys
+import tempfile
 from pathlib import Path
 
 import matplotlib
@@ -44,6 +45,18 @@ _READS_OUTSIDE: list[str] = []
 _ENVIRONMENT = tuple({Path(p).resolve() for p in (sys.prefix, sys.base_prefix, sys.exec_prefix)})
 _PAPER_READ_ALLOWED = [False]
 
+#: Scratch files are not beside the clone even when the clone itself sits in the temporary
+#: directory: pytest's ``tmp_path`` tree and the files ``tempfile`` creates (``tmp*``,
+#: such as a kernel's connection file).
+_TEMP = Path(tempfile.gettempdir()).resolve()
+
+
+def _scratch(path: Path) -> bool:
+    if not path.is_relative_to(_TEMP) or path == _TEMP:
+        return False
+    first = path.relative_to(_TEMP).parts[0]
+    return first.startswith(("pytest-of-", "tmp"))
+
 
 def _audit(event, args):
     # Opening a file in the repository's neighbourhood (a sibling of the clone, such as
@@ -58,7 +71,7 @@ def _audit(event, args):
     except (TypeError, ValueError, OSError):
         return
     if path.is_relative_to(ROOT.parent) and not path.is_relative_to(ROOT):
-        if any(path.is_relative_to(env) for env in _ENVIRONMENT):
+        if any(path.is_relative_to(env) for env in _ENVIRONMENT) or _scratch(path):
             return
         if _PAPER_READ_ALLOWED[0] and path == PAPER:
             return
