@@ -221,9 +221,7 @@ def derivations() -> list[Exercise]:
 
     Each asks for one step of a derivation the chapter shows. The references are closed
     forms typed from the by-hand derivation; ``tests/test_exercises.py`` checks each against
-    the package's step functions (:mod:`pendulum.theory.normal_modes`,
-    ``multiscale_derivation``, ``slowflow_derivation``) and against a second route (the
-    exact root, a root search).
+    the package's step functions (:mod:`pendulum.theory.normal_modes`) and against a second route.
     """
 
     # likely mistakes: each stated once, named by the check and tried by the tests

@@ -421,9 +421,8 @@ def derivations() -> list[Exercise]:
 
     Each asks for one step of a derivation the chapter shows. The references are closed
     forms typed from the by-hand derivation; ``tests/test_exercises.py`` checks each against
-    the package's step functions (:mod:`pendulum.theory.normal_modes`,
-    ``multiscale_derivation``, ``slowflow_derivation``) and against a second route (the
-    exact root, a root search).
+    the package's step functions (:mod:`pendulum.theory.multiscale.steps`)
+    and against a second route.
     """
     a_pole = math.sqrt(4 * 0.01 / 7)  # 2 b^2 - a^2 - 4 kappa = 0 on b = 2a, kappa = 0.01
 
